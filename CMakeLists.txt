@@ -1,0 +1,57 @@
+# SPDX-License-Identifier: MIT
+cmake_minimum_required(VERSION 3.25)
+project(demcheck VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(DEMCHECK_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(DEMCHECK_BUILD_TESTS "Build the verification suites" ON)
+option(DEMCHECK_BUILD_BENCHMARKS "Build the Google Benchmark suites" ON)
+
+# One fixed floating-point contraction policy, so that every build variant gives bit-identical
+# trajectories (fused multiply-adds would change the last bits depending on the compiler's choice).
+add_compile_options(-Wall -Wextra -ffp-contract=off)
+if(DEMCHECK_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# Dependencies: Debian packages found through CMake's own targets (see README "Dependencies").
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(HDF5 REQUIRED COMPONENTS C)
+find_package(yaml-cpp REQUIRED)
+if(NOT TARGET yaml-cpp::yaml-cpp)
+  add_library(yaml-cpp::yaml-cpp ALIAS yaml-cpp)   # yaml-cpp 0.6/0.7 (Debian bookworm) has no namespace
+endif()
+find_package(CLI11 CONFIG REQUIRED)
+find_package(fmt REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+
+# Provenance baked into every output: git revision, compiler and flags.
+execute_process(COMMAND git describe --always --dirty --abbrev=12
+                WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+                OUTPUT_VARIABLE DEMCHECK_GIT_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT DEMCHECK_GIT_REVISION)
+  set(DEMCHECK_GIT_REVISION "unknown")
+endif()
+string(TOUPPER "${CMAKE_BUILD_TYPE}" _bt)
+set(DEMCHECK_CXX_FLAGS "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${_bt}} -Wall -Wextra -ffp-contract=off")
+if(DEMCHECK_SANITIZE)
+  string(APPEND DEMCHECK_CXX_FLAGS " -fsanitize=address,undefined")
+endif()
+configure_file(core/provenance_build.hpp.in ${CMAKE_BINARY_DIR}/generated/core/provenance_build.hpp @ONLY)
+
+add_subdirectory(core)
+if(DEMCHECK_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(verification)
+endif()
+if(DEMCHECK_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()

@@ -1,0 +1,128 @@
+// SPDX-License-Identifier: MIT
+// The `demcheck` command. Exit codes: 0 success, 1 a run or check failed, 2 bad input.
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include <iostream>
+
+#include "core/integrate/run.hpp"
+#include "core/io/io_error.hpp"
+#include "core/scene/embedded.hpp"
+#include "core/util/input_error.hpp"
+#include "core/util/provenance.hpp"
+
+using namespace demcheck;
+
+namespace {
+
+Scene load(const std::string& path_or_embedded) {
+  const std::string prefix = "embedded:";
+  if (path_or_embedded.rfind(prefix, 0) == 0) {
+    const std::string name = path_or_embedded.substr(prefix.size());
+    for (const auto& e : embedded_scenes())
+      if (e.name == name) return load_scene_text(e.text, path_or_embedded);
+    std::string known;
+    for (const auto& e : embedded_scenes()) known += (known.empty() ? "" : ", ") + e.name;
+    throw InputError(path_or_embedded, 0, 0, "", "no embedded scene of that name (known: " + known + ")");
+  }
+  return load_scene_file(path_or_embedded);
+}
+
+void print_result(const Scene& sc, const RunResult& r, const std::string& out) {
+  fmt::print("{} steps of {} particles in {:.3f} s: {:.4g} particle-steps/s, {} neighbour-list builds\n", r.steps,
+             r.particles, r.wall_seconds, r.particle_steps_per_second, r.neighbor_builds);
+  if (r.interrupted) {
+    fmt::print("interrupted at step {}: the last frame was written and the files closed.\n", r.steps);
+    fmt::print("to continue, rerun the scene (checkpoint/restart is not available yet).\n");
+  }
+  if (!out.empty()) fmt::print("wrote {} ({} frames){}\n", out, r.frames, sc.xdmf ? " and its .xmf sidecar" : "");
+}
+
+int cmd_run(const std::string& scene_path, const std::string& out, bool progress) {
+  Scene sc = load(scene_path);
+  RunOptions opt;
+  opt.output_file = out;
+  opt.progress = progress;
+  opt.log = &std::cout;
+  const RunResult r = run_scene(sc, opt);
+  print_result(sc, r, out.empty() ? sc.output_file : out);
+  return r.interrupted ? 130 : 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"demcheck: a reference DEM core and verification harness"};
+  app.require_subcommand(0, 1);
+  bool show_version = false;
+  app.add_flag("--version", show_version, "print version and build provenance");
+
+  std::string scene_path, out;
+  bool no_progress = false;
+  auto* run = app.add_subcommand("run", "run a scene file (or embedded:NAME) and write H5MD output");
+  run->add_option("scene", scene_path, "scene YAML file, or embedded:NAME")->required();
+  run->add_option("-o,--output", out, "H5MD output file (overrides output.file)");
+  run->add_flag("--no-progress", no_progress, "no progress line even on a terminal");
+
+  std::string check_path;
+  auto* check = app.add_subcommand("check", "validate a scene file without running it");
+  check->add_option("scene", check_path, "scene YAML file, or embedded:NAME")->required();
+
+  auto* scenes = app.add_subcommand("scenes", "list the embedded scenes");
+  std::string show_name;
+  auto* show = app.add_subcommand("show", "print an embedded scene's YAML");
+  show->add_option("name", show_name, "embedded scene name")->required();
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int rc = app.exit(e);
+    return rc == 0 ? 0 : 2;
+  }
+  try {
+    if (show_version) {
+      for (const auto& [k, v] : provenance()) fmt::print("{}: {}\n", k, v);
+      return 0;
+    }
+    if (*run) return cmd_run(scene_path, out, !no_progress);
+    if (*check) {
+      Scene sc = load(check_path);
+      TimestepInfo ti;
+      System s = build_system(sc, &ti);
+      fmt::print("{}: valid; {}D, {} particles, dt = {:.6g}, dt/t_c = {:.4g}\n", check_path, sc.dimension,
+                 s.particles.size(), s.dt, ti.dt_over_tc());
+      return 0;
+    }
+    if (*scenes) {
+      for (const auto& e : embedded_scenes()) fmt::print("embedded:{}\n", e.name);
+      return 0;
+    }
+    if (*show) {
+      for (const auto& e : embedded_scenes())
+        if (e.name == show_name) {
+          fmt::print("{}", e.text);
+          return 0;
+        }
+      fmt::print(stderr, "demcheck: no embedded scene '{}'\n", show_name);
+      return 2;
+    }
+    // No subcommand: the main job on the embedded default.
+    fmt::print("demcheck: running the embedded default scene (demcheck --help lists the commands)\n");
+    return cmd_run("embedded:default", "", true);
+  } catch (const InputError& e) {
+    fmt::print(stderr, "demcheck: {}\n", e.what());
+    return 2;
+  } catch (const SceneError& e) {
+    fmt::print(stderr, "demcheck: {}\n", e.what());
+    return 2;
+  } catch (const IoError& e) {
+    fmt::print(stderr, "demcheck: {}\n", e.what());
+    return 2;
+  } catch (const StabilityError& e) {
+    fmt::print(stderr, "demcheck: run stopped: {}\n", e.what());
+    return 1;
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "demcheck: error: {}\n", e.what());
+    return 1;
+  }
+}

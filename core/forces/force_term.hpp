@@ -1,0 +1,20 @@
+// SPDX-License-Identifier: MIT
+// A non-contact force term (gravity, buoyancy, drag, ...). The scene builds the list of terms it
+// names; a dry scene without gravity has an empty list and pays nothing.
+#pragma once
+#include <memory>
+#include <string>
+
+namespace demcheck {
+
+struct System;
+
+class ForceTerm {
+ public:
+  virtual ~ForceTerm() = default;
+  virtual std::string name() const = 0;
+  // Add this term's forces and torques to the free particles of `sys`.
+  virtual void apply(System& sys) = 0;
+};
+
+}  // namespace demcheck

@@ -1,0 +1,78 @@
+// SPDX-License-Identifier: MIT
+// The simulation box: an axis-aligned cuboid, periodic or not per axis, with optional Lees-Edwards
+// images (flow along x, gradient along z: the image above z = hi is shifted by +offset in x and moves
+// with +le_velocity in x). Minimum image for pairs, wrapping of particles back into the box.
+#pragma once
+#include <cmath>
+
+#include "core/geometry/vec.hpp"
+
+namespace demcheck {
+
+struct Box {
+  Vec3 lo = Vec3::Zero();
+  Vec3 length = Vec3::Ones();
+  bool periodic[3] = {false, false, false};
+  bool lees_edwards = false;   // needs periodic x and z
+  double le_rate = 0.0;        // imposed shear rate gdot: le_velocity = gdot * Lz
+  double le_offset = 0.0;      // current x shift of the upper image, kept in [0, Lx)
+
+  double le_velocity() const { return lees_edwards ? le_rate * length.z() : 0.0; }
+
+  // Advance the Lees-Edwards offset by one step.
+  void advance(double dt) {
+    if (!lees_edwards) return;
+    le_offset = std::fmod(le_offset + le_velocity() * dt, length.x());
+    if (le_offset < 0) le_offset += length.x();
+  }
+
+  // Minimum-image separation a - b. `kz` receives the z image index crossed (b seen through image
+  // kz: a - (b + kz*Lz e_z + kz*offset e_x)); the relative velocity of that image is
+  // v_a - v_b - kz * le_velocity() e_x.
+  Vec3 separation(const Vec3& a, const Vec3& b, int& kz) const {
+    Vec3 d = a - b;
+    kz = 0;
+    if (periodic[2]) {
+      const double k = std::nearbyint(d.z() / length.z());
+      if (k != 0.0) {
+        d.z() -= k * length.z();
+        if (lees_edwards) d.x() -= k * le_offset;
+        kz = static_cast<int>(k);
+      }
+    }
+    if (periodic[0]) d.x() -= std::nearbyint(d.x() / length.x()) * length.x();
+    if (periodic[1]) d.y() -= std::nearbyint(d.y() / length.y()) * length.y();
+    return d;
+  }
+  Vec3 separation(const Vec3& a, const Vec3& b) const {
+    int kz;
+    return separation(a, b, kz);
+  }
+
+  // Wrap a particle into the box along periodic axes; crossing z under Lees-Edwards also shifts x
+  // and the x velocity (LAMMPS `remap v`).
+  void wrap(Vec3& x, Vec3& v) const {
+    if (periodic[2]) {
+      const double k = std::floor((x.z() - lo.z()) / length.z());
+      if (k != 0.0) {
+        x.z() -= k * length.z();
+        if (lees_edwards) {
+          x.x() -= k * le_offset;
+          v.x() -= k * le_velocity();
+        }
+      }
+    }
+    for (int a = 0; a < 2; ++a) {
+      if (!periodic[a]) continue;
+      const double k = std::floor((x[a] - lo[a]) / length[a]);
+      if (k != 0.0) x[a] -= k * length[a];
+    }
+    // floor can leave x == hi after rounding; keep it strictly inside [lo, hi)
+    for (int a = 0; a < 3; ++a)
+      if (periodic[a] && x[a] >= lo[a] + length[a]) x[a] = lo[a];
+  }
+
+  double volume() const { return length.x() * length.y() * length.z(); }
+};
+
+}  // namespace demcheck

@@ -1,0 +1,190 @@
+// SPDX-License-Identifier: MIT
+#include "core/integrate/run.hpp"
+
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <memory>
+
+#include <fmt/format.h>
+
+#include "core/integrate/verlet.hpp"
+#include "core/io/h5md_writer.hpp"
+#include "core/io/lammps_dump.hpp"
+#include "core/io/xdmf.hpp"
+#include "core/system/snapshot.hpp"
+#include "core/util/provenance.hpp"
+
+namespace demcheck {
+
+namespace {
+
+std::atomic<int> g_signal{0};
+extern "C" void on_signal(int sig) { g_signal.store(sig); }
+
+struct SignalGuard {
+  using Handler = void (*)(int);
+  Handler old_int, old_term;
+  SignalGuard() {
+    g_signal.store(0);
+    old_int = std::signal(SIGINT, on_signal);
+    old_term = std::signal(SIGTERM, on_signal);
+  }
+  ~SignalGuard() {
+    std::signal(SIGINT, old_int);
+    std::signal(SIGTERM, old_term);
+  }
+};
+
+// The largest speed a sane run can reach: 100x every speed the scene imposes or starts with.
+double speed_limit(const Scene& sc, const System& s) {
+  double v = 0;
+  for (const Vec3& vi : s.particles.v) v = std::max(v, vi.norm());
+  v = std::max(v, std::fabs(s.box.le_velocity()));
+  for (const auto& w : s.walls) v = std::max(v, w.velocity.norm());
+  for (const auto& g : s.groups) v = std::max(v, g.velocity.norm());
+  if (sc.gravity) v = std::max(v, std::sqrt(sc.gravity->norm() * s.box.length.maxCoeff()));
+  if (v == 0) v = 1.0;
+  return 100.0 * v;
+}
+
+}  // namespace
+
+void check_stability(const System& s, double max_overlap_fraction, double vmax, const TimestepInfo& info) {
+  const Particles& p = s.particles;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (!p.x[i].allFinite() || !p.v[i].allFinite() || !p.omega[i].allFinite())
+      throw StabilityError(fmt::format(
+          "step {}: particle {} has a non-finite position or velocity. Likely cause: the time step is too "
+          "large for the stiffest contact (dt/t_c = {:.3g}, dt*omega_max = {:.3g}).",
+          s.step, p.id[i], info.dt_over_tc(), info.dt * info.omega_max));
+    if (p.v[i].norm() > vmax)
+      throw StabilityError(fmt::format(
+          "step {}: particle {} moves at {:.4g}, more than 100 times any speed the scene imposes ({:.4g}): "
+          "runaway energy. Likely cause: dt too large (dt/t_c = {:.3g}) or an overlap deep enough to launch it.",
+          s.step, p.id[i], p.v[i].norm(), vmax / 100.0, info.dt_over_tc()));
+  }
+  for (const Pair& q : s.list.pairs()) {
+    const double rs = p.radius[q.first] + p.radius[q.second];
+    const double delta = rs - s.box.separation(p.x[q.first], p.x[q.second]).norm();
+    const double rmin = std::min(p.radius[q.first], p.radius[q.second]);
+    if (delta > max_overlap_fraction * rmin)
+      throw StabilityError(fmt::format(
+          "step {}: particles {} and {} overlap by {:.3g} of the smaller radius (limit {}). Likely cause: "
+          "contacts too soft for the load or impact speed (stiffness), or dt too large (dt/t_c = {:.3g}).",
+          s.step, p.id[q.first], p.id[q.second], delta / rmin, max_overlap_fraction, info.dt_over_tc()));
+  }
+  for (const PlaneWall& w : s.walls)
+    for (std::size_t i = 0; i < p.size(); ++i)
+      if (p.is_free(i) && p.radius[i] - w.distance(p.x[i]) > max_overlap_fraction * p.radius[i])
+        throw StabilityError(fmt::format(
+            "step {}: particle {} overlaps wall '{}' by {:.3g} of its radius (limit {}). Likely cause: too soft "
+            "a contact for the load, or dt too large (dt/t_c = {:.3g}).",
+            s.step, p.id[i], w.name, (p.radius[i] - w.distance(p.x[i])) / p.radius[i], max_overlap_fraction,
+            info.dt_over_tc()));
+}
+
+RunResult run_scene(const Scene& sc, const RunOptions& opt) {
+  RunResult res;
+  System s = build_system(sc, &res.timestep);
+  const TimestepInfo& ti = res.timestep;
+  res.particles = s.particles.size();
+  const std::int64_t steps = scene_steps(sc, s.dt);
+  if (opt.log) {
+    *opt.log << fmt::format("scene {} ({}D, {} particles, {} steps)\n", sc.name, sc.dimension, s.particles.size(), steps);
+    *opt.log << fmt::format("dt = {:.6g}, t_c = {:.6g}, dt/t_c = {:.4g}", s.dt, ti.t_contact, ti.dt_over_tc());
+    if (ti.t_rayleigh > 0) *opt.log << fmt::format(", dt/t_Rayleigh = {:.4g}", ti.dt_over_tr());
+    else *opt.log << ", dt/t_Rayleigh = n/a (linear law: no material)";
+    if (ti.impact_speed > 0) *opt.log << fmt::format(" (Hertz t_c at impact speed {:.4g})", ti.impact_speed);
+    *opt.log << fmt::format(", dt*omega_max = {:.3g} (limit {})\n", s.dt * ti.omega_max, kStabilityLimit);
+  }
+
+  const std::string out = opt.output_file.empty() ? sc.output_file : opt.output_file;
+  std::unique_ptr<H5mdWriter> h5;
+  std::unique_ptr<LammpsDumpWriter> dump;
+  if (!out.empty()) {
+    H5mdMeta meta;
+    meta.scene_text = sc.text;
+    meta.units_note = sc.units;
+    meta.provenance = provenance();
+    meta.provenance["seed"] = std::to_string(sc.particles.seed);
+    meta.provenance["scene_source"] = sc.source;
+    meta.provenance["dt"] = fmt::format("{:.17g}", s.dt);
+    meta.provenance["dt_over_tc"] = fmt::format("{:.17g}", ti.dt_over_tc());
+    meta.dimension = sc.dimension;
+    meta.write_contacts = sc.output_contacts;
+    meta.creator_version = provenance().at("version");
+    h5 = std::make_unique<H5mdWriter>(out, meta);
+  }
+  if (!sc.lammps_dump.empty()) dump = std::make_unique<LammpsDumpWriter>(sc.lammps_dump);
+
+  const std::int64_t every = sc.output_every > 0 ? std::max<std::int64_t>(1, std::llround(sc.output_every / s.dt)) : steps;
+  std::vector<SnapshotContact> contacts;
+  auto emit = [&]() {
+    Snapshot snap = take_snapshot(s);
+    snap.contacts = contacts;
+    if (h5) h5->append(snap);
+    if (dump) dump->append(snap);
+    if (opt.on_frame) opt.on_frame(snap);
+    ++res.frames;
+  };
+  const bool want_frames = h5 || dump || opt.on_frame;
+
+  VelocityVerlet vv(s);
+  contacts.clear();
+  vv.setup(want_frames ? &contacts : nullptr);
+  if (want_frames) emit();
+  const double vmax = speed_limit(sc, s);
+  check_stability(s, sc.max_overlap_fraction, vmax, ti);
+
+  SignalGuard guard;
+  const bool tty = opt.progress && isatty(STDERR_FILENO);
+  const auto t0 = std::chrono::steady_clock::now();
+  auto last = t0;
+  for (std::int64_t k = 1; k <= steps; ++k) {
+    const bool frame = want_frames && (k % every == 0 || k == steps);
+    contacts.clear();
+    vv.step(frame ? &contacts : nullptr);
+    if (k % sc.check_every == 0 || frame) check_stability(s, sc.max_overlap_fraction, vmax, ti);
+    if (frame) emit();
+    res.steps = k;
+    if (g_signal.load() != 0) {
+      if (want_frames && !frame) {
+        contacts.clear();
+        emit();  // finish the current sample so nothing computed is lost
+      }
+      res.interrupted = true;
+      break;
+    }
+    if (tty && (k & 63) == 0) {
+      const auto now = std::chrono::steady_clock::now();
+      if (std::chrono::duration<double>(now - last).count() > 0.5) {
+        last = now;
+        const double el = std::chrono::duration<double>(now - t0).count();
+        std::fprintf(stderr, "\r%s: step %lld/%lld (%.1f%%), t = %.4g, %.3g particle-steps/s, ETA %.0f s   ",
+                     sc.name.c_str(), static_cast<long long>(k), static_cast<long long>(steps), 100.0 * k / steps,
+                     s.time, s.particles.size() * k / el, el * (steps - k) / k);
+      }
+    }
+  }
+  if (tty) std::fprintf(stderr, "\r%*s\r", 100, "");
+  res.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  res.particle_steps_per_second = res.wall_seconds > 0 ? s.particles.size() * res.steps / res.wall_seconds : 0;
+  res.neighbor_builds = s.list.builds();
+  if (h5) {
+    h5->close();
+    if (sc.xdmf) {
+      std::string xmf = out;
+      const auto dot = xmf.rfind('.');
+      xmf = (dot == std::string::npos ? xmf : xmf.substr(0, dot)) + ".xmf";
+      write_xdmf_sidecar(out, xmf);
+    }
+  }
+  return res;
+}
+
+}  // namespace demcheck

@@ -1,0 +1,47 @@
+// SPDX-License-Identifier: MIT
+// Runs a scene: builds the system, prints the time-step figures, steps it with progress on a
+// terminal, watches stability, and writes H5MD (+ XDMF sidecar, optional LAMMPS dump).
+#pragma once
+#include <cstdint>
+#include <functional>
+#include <ostream>
+#include <stdexcept>
+#include <string>
+
+#include "core/io/snapshot.hpp"
+#include "core/scene/build.hpp"
+
+namespace demcheck {
+
+// A run stopped because the numbers went bad; the message names particle, step and likely cause.
+class StabilityError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct RunOptions {
+  std::string output_file;      // overrides the scene's output.file when non-empty
+  bool progress = true;         // a progress line on stderr when it is a terminal
+  std::ostream* log = nullptr;  // where the start-up figures go (nullptr: nowhere)
+  std::function<void(const Snapshot&)> on_frame;  // called for every output frame
+};
+
+struct RunResult {
+  std::int64_t steps = 0;
+  double wall_seconds = 0;
+  double particle_steps_per_second = 0;
+  long neighbor_builds = 0;
+  bool interrupted = false;     // SIGINT/SIGTERM: the current frame was finished and files closed
+  TimestepInfo timestep;
+  std::size_t particles = 0;
+  std::size_t frames = 0;
+};
+
+RunResult run_scene(const Scene& scene, const RunOptions& options);
+
+// Checks positions/velocities for NaN/inf, overlaps deeper than `max_overlap_fraction` of the
+// smaller radius and runaway speeds; throws StabilityError naming the particle and the cause.
+void check_stability(const System& sys, double max_overlap_fraction, double speed_limit,
+                     const TimestepInfo& info);
+
+}  // namespace demcheck

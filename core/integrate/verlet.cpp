@@ -1,0 +1,94 @@
+// SPDX-License-Identifier: MIT
+#include "core/integrate/verlet.hpp"
+
+namespace demcheck {
+
+VelocityVerlet::VelocityVerlet(System& sys) : sys_(sys), contacts_(make_contact_forces(sys)) {}
+
+void VelocityVerlet::refresh_neighbors(bool force) {
+  System& s = sys_;
+  Particles& p = s.particles;
+  const bool brute = s.neighbor_mode == NeighborMode::BruteForce;
+  const bool due = force || s.list.needs_rebuild(s.box, p.x);
+  if (!due && !brute) return;
+  // Particles are wrapped only when the Verlet criterion says so, in both modes, so that the
+  // brute-force reference sees bit-identical positions.
+  if (due)
+    for (std::size_t i = 0; i < p.size(); ++i) s.box.wrap(p.x[i], p.v[i]);
+  const bool hist = s.model.tangential == ContactModel::Tangential::History;
+  s.list.build(s.box, p.x, p.radius, s.dimension, hist ? &s.pair_history : nullptr, brute, !due);
+}
+
+void VelocityVerlet::compute_forces(std::vector<SnapshotContact>* collect) {
+  Particles& p = sys_.particles;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    p.f[i].setZero();
+    p.torque[i].setZero();
+  }
+  contacts_->compute(sys_, collect);
+  for (auto& term : sys_.terms) term->apply(sys_);
+}
+
+void VelocityVerlet::setup(std::vector<SnapshotContact>* collect) {
+  System& s = sys_;
+  Particles& p = s.particles;
+  if (s.model.tangential == ContactModel::Tangential::History)
+    s.wall_history.assign(s.walls.size(), std::vector<Vec3>(p.size(), Vec3::Zero()));
+  s.v_force = p.v;
+  s.omega_force = p.omega;
+  refresh_neighbors(true);
+  const double dt = s.dt;
+  s.dt = 0;  // no history increment in the set-up force call
+  compute_forces(collect);
+  s.dt = dt;
+}
+
+void VelocityVerlet::step(std::vector<SnapshotContact>* collect) {
+  System& s = sys_;
+  Particles& p = s.particles;
+  const double dt = s.dt, h = 0.5 * dt;
+  const std::size_t n = p.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    if (p.is_free(i)) {
+      p.v[i] += h * p.inv_mass[i] * p.f[i];
+      p.omega[i] += h * p.inv_inertia[i] * p.torque[i];
+    } else {
+      p.v[i] = s.groups[p.group[i]].velocity;
+      p.omega[i].setZero();
+    }
+    p.x[i] += dt * p.v[i];
+  }
+  for (PlaneWall& w : s.walls) w.point += dt * w.velocity;
+  s.box.advance(dt);
+  s.list.advance_offset(s.box.le_velocity() * dt);
+
+  if (s.velocity_in_forces == VelocityInForces::Predicted) {
+    // v(n+1) ~ v(n+1/2) + dt/2 F(n)/m: the forces of the previous step are still in f.
+    for (std::size_t i = 0; i < n; ++i) {
+      s.v_force[i] = p.v[i] + h * p.inv_mass[i] * p.f[i];
+      s.omega_force[i] = p.omega[i] + h * p.inv_inertia[i] * p.torque[i];
+    }
+  }
+  refresh_neighbors(false);
+  compute_forces(collect);
+
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!p.is_free(i)) continue;
+    p.v[i] += h * p.inv_mass[i] * p.f[i];
+    p.omega[i] += h * p.inv_inertia[i] * p.torque[i];
+  }
+  ++s.step;
+  s.time = s.time0 + static_cast<double>(s.step - s.step0) * dt;
+}
+
+void VelocityVerlet::reference_forces() {
+  Particles& p = sys_.particles;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    p.f[i].setZero();
+    p.torque[i].setZero();
+  }
+  contacts_->compute_reference(sys_);
+  for (auto& term : sys_.terms) term->apply(sys_);
+}
+
+}  // namespace demcheck

@@ -1,0 +1,38 @@
+// SPDX-License-Identifier: MIT
+// Velocity Verlet with rotation (the LAMMPS fix nve/sphere scheme):
+//   v += dt/2 F/m, w += dt/2 T/I, x += dt v     (glued particles: x += dt v_group)
+//   rebuild the neighbour list if needed, forces at x(n+1)
+//   v += dt/2 F/m, w += dt/2 T/I
+#pragma once
+#include <memory>
+#include <vector>
+
+#include "core/forces/contacts.hpp"
+#include "core/io/snapshot.hpp"
+#include "core/system/system.hpp"
+
+namespace demcheck {
+
+class VelocityVerlet {
+ public:
+  explicit VelocityVerlet(System& sys);
+
+  // Wrap particles, build the neighbour list and compute the forces of the initial state
+  // (tangential histories are not advanced by this set-up call, as in LAMMPS).
+  void setup(std::vector<SnapshotContact>* collect = nullptr);
+  // One step. With `collect`, the contacts of the new state are appended to it.
+  void step(std::vector<SnapshotContact>* collect = nullptr);
+  // Forces of the current state from the plain O(N^2) loop (reference path), for tests.
+  void reference_forces();
+
+  System& system() { return sys_; }
+
+ private:
+  void refresh_neighbors(bool force);
+  void compute_forces(std::vector<SnapshotContact>* collect);
+
+  System& sys_;
+  std::unique_ptr<ContactForces> contacts_;
+};
+
+}  // namespace demcheck

@@ -1,0 +1,201 @@
+// SPDX-License-Identifier: MIT
+#include "core/io/h5md_writer.hpp"
+
+#include <cstring>
+#include <vector>
+
+namespace demcheck {
+namespace {
+
+static_assert(sizeof(Vec3) == 3 * sizeof(double), "Vec3 arrays are written as contiguous doubles");
+
+const double* flat(const std::vector<Vec3>& v) { return v.front().data(); }
+
+std::vector<std::string> boundary(const bool periodic[3]) {
+  std::vector<std::string> b;
+  for (int a = 0; a < 3; ++a) b.emplace_back(periodic[a] ? "periodic" : "none");
+  return b;
+}
+
+}  // namespace
+
+H5mdWriter::H5mdWriter(const std::string& path, const H5mdMeta& meta)
+    : path_(path), dimension_(meta.dimension), write_contacts_(meta.write_contacts) {
+  if (meta.dimension != 2 && meta.dimension != 3)
+    throw IoError(path + ":/parameters: dimension must be 2 or 3, got " + std::to_string(meta.dimension));
+  file_ = h5::create_file(path);
+  const hid_t f = file_.id();
+
+  h5::Group h5md = h5::create_group(f, "h5md");
+  h5::write_attribute(h5md.id(), "version", std::vector<int>{1, 1});
+  h5::write_attribute(h5::create_group(h5md.id(), "author").id(), "name", "demcheck");
+  h5::Group creator = h5::create_group(h5md.id(), "creator");
+  h5::write_attribute(creator.id(), "name", "demcheck");
+  h5::write_attribute(creator.id(), "version", meta.creator_version);
+
+  h5::Group particles = h5::create_group(f, "particles");
+  h5::create_group(particles.id(), "all");
+  h5::create_group(f, "observables");
+
+  h5::Group params = h5::create_group(f, "parameters");
+  h5::write_string_dataset(params.id(), "scene", meta.scene_text);
+  h5::write_attribute(params.id(), "dimension", meta.dimension);
+  h5::write_attribute(params.id(), "units", meta.units_note);
+  h5::Group prov = h5::create_group(params.id(), "provenance");
+  for (const auto& [key, value] : meta.provenance) h5::write_attribute(prov.id(), key, value);
+
+  if (write_contacts_) {
+    h5::Group c = h5::create_group(f, "contacts");
+    c_.i = h5::create_extensible(c.id(), "i", h5::Type::Int64);
+    c_.j = h5::create_extensible(c.id(), "j", h5::Type::Int64);
+    c_.force = h5::create_extensible(c.id(), "force", h5::Type::Float64, {3});
+    c_.branch = h5::create_extensible(c.id(), "branch", h5::Type::Float64, {3});
+    c_.overlap = h5::create_extensible(c.id(), "overlap", h5::Type::Float64);
+    c_.offset = h5::create_extensible(c.id(), "offset", h5::Type::Int64);
+    c_.step = h5::create_extensible(c.id(), "step", h5::Type::Int64);
+    c_.time = h5::create_extensible(c.id(), "time", h5::Type::Float64);
+    const std::int64_t zero = 0;
+    h5::append_rows(c_.offset, &zero, 1);
+  }
+  h5::flush(file_);
+}
+
+H5mdWriter::~H5mdWriter() {
+  try {
+    close();
+  } catch (...) {
+  }
+}
+
+void H5mdWriter::validate(const Snapshot& s) const {
+  const std::string at = path_ + ":/particles/all";
+  const std::string frame = "snapshot at step " + std::to_string(s.step) + ": ";
+  if (!file_) throw IoError(at + ": " + frame + "append after close()");
+  if (s.dimension != dimension_)
+    throw IoError(path_ + ":/parameters@dimension: " + frame + "dimension " + std::to_string(s.dimension) +
+                  ", the file was opened for " + std::to_string(dimension_));
+  const std::size_t n = s.size();
+  if (n == 0) throw IoError(at + "/id/value: " + frame + "has no particles");
+  auto check = [&](std::size_t size, const char* name) {
+    if (size != n)
+      throw IoError(at + "/" + name + "/value: " + frame + std::to_string(size) + " " + name +
+                    " entries for " + std::to_string(n) + " particle ids");
+  };
+  check(s.position.size(), "position");
+  check(s.velocity.size(), "velocity");
+  check(s.omega.size(), "omega");
+  check(s.radius.size(), "radius");
+  check(s.mass.size(), "mass");
+  check(s.fixed.size(), "fixed");
+  if (!started_) {
+    if (!s.fluid_force.empty()) check(s.fluid_force.size(), "fluid_force");
+    return;
+  }
+  if (n != n_)
+    throw IoError(at + "/position/value: " + frame + std::to_string(n) + " particles, the file holds " +
+                  std::to_string(n_) + " per frame");
+  if (fluid_ != !s.fluid_force.empty())
+    throw IoError(at + "/fluid_force/value: " + frame + (fluid_ ? "lacks" : "has") +
+                  " a fluid force, unlike the first frame");
+  if (fluid_) check(s.fluid_force.size(), "fluid_force");
+  for (int a = 0; a < 3; ++a)
+    if (s.box.periodic[a] != periodic_[a])
+      throw IoError(at + "/box@boundary: " + frame + "periodicity differs from the first frame's");
+}
+
+h5::Dataset H5mdWriter::element(hid_t parent, const std::string& name, h5::Type type,
+                                const std::vector<hsize_t>& inner) {
+  h5::Group g = h5::create_group(parent, name);
+  h5::hard_link(file_.id(), "/particles/all/position/step", g.id(), "step");
+  h5::hard_link(file_.id(), "/particles/all/position/time", g.id(), "time");
+  return h5::create_extensible(g.id(), "value", type, inner);
+}
+
+void H5mdWriter::create_elements(const Snapshot& s) {
+  n_ = s.size();
+  fluid_ = !s.fluid_force.empty();
+  for (int a = 0; a < 3; ++a) periodic_[a] = s.box.periodic[a];
+  const hsize_t n = n_;
+  h5::Group all = h5::open_group(file_.id(), "/particles/all");
+  h5::Group pos = h5::create_group(all.id(), "position");
+  p_.step = h5::create_extensible(pos.id(), "step", h5::Type::Int64);
+  p_.time = h5::create_extensible(pos.id(), "time", h5::Type::Float64);
+  p_.position = h5::create_extensible(pos.id(), "value", h5::Type::Float64, {n, 3});
+  p_.velocity = element(all.id(), "velocity", h5::Type::Float64, {n, 3});
+  p_.omega = element(all.id(), "omega", h5::Type::Float64, {n, 3});
+  p_.radius = element(all.id(), "radius", h5::Type::Float64, {n});
+  p_.mass = element(all.id(), "mass", h5::Type::Float64, {n});
+  p_.id = element(all.id(), "id", h5::Type::Int64, {n});
+  p_.fixed = element(all.id(), "fixed", h5::Type::Int64, {n});
+  if (fluid_) p_.fluid_force = element(all.id(), "fluid_force", h5::Type::Float64, {n, 3});
+
+  h5::Group box = h5::create_group(all.id(), "box");
+  h5::write_attribute(box.id(), "dimension", 3);
+  h5::write_attribute(box.id(), "boundary", boundary(periodic_));
+  p_.edges = element(box.id(), "edges", h5::Type::Float64, {3});
+  p_.offset = element(box.id(), "offset", h5::Type::Float64, {3});
+  p_.le_offset = element(box.id(), "lees_edwards_offset", h5::Type::Float64);
+  p_.le_velocity = element(box.id(), "lees_edwards_velocity", h5::Type::Float64);
+  started_ = true;
+}
+
+void H5mdWriter::append_contacts(const Snapshot& s) {
+  const std::size_t c = s.contacts.size();
+  std::vector<std::int64_t> i(c), j(c);
+  std::vector<double> force(3 * c), branch(3 * c), overlap(c);
+  for (std::size_t k = 0; k < c; ++k) {
+    const SnapshotContact& ct = s.contacts[k];
+    i[k] = ct.i;
+    j[k] = ct.j;
+    std::memcpy(&force[3 * k], ct.force.data(), 3 * sizeof(double));
+    std::memcpy(&branch[3 * k], ct.branch.data(), 3 * sizeof(double));
+    overlap[k] = ct.overlap;
+  }
+  h5::append_rows(c_.i, i.data(), c);
+  h5::append_rows(c_.j, j.data(), c);
+  h5::append_rows(c_.force, force.data(), c);
+  h5::append_rows(c_.branch, branch.data(), c);
+  h5::append_rows(c_.overlap, overlap.data(), c);
+  contact_rows_ += static_cast<std::int64_t>(c);
+  h5::append_rows(c_.offset, &contact_rows_, 1);
+  h5::append_rows(c_.step, &s.step, 1);
+  h5::append_rows(c_.time, &s.time, 1);
+}
+
+void H5mdWriter::append(const Snapshot& s) {
+  validate(s);
+  if (!started_) create_elements(s);
+  h5::append_rows(p_.position, flat(s.position), 1);
+  h5::append_rows(p_.velocity, flat(s.velocity), 1);
+  h5::append_rows(p_.omega, flat(s.omega), 1);
+  h5::append_rows(p_.radius, s.radius.data(), 1);
+  h5::append_rows(p_.mass, s.mass.data(), 1);
+  h5::append_rows(p_.id, s.id.data(), 1);
+  const std::vector<std::int64_t> fixed(s.fixed.begin(), s.fixed.end());
+  h5::append_rows(p_.fixed, fixed.data(), 1);
+  if (fluid_) h5::append_rows(p_.fluid_force, flat(s.fluid_force), 1);
+  h5::append_rows(p_.edges, s.box.length.data(), 1);
+  h5::append_rows(p_.offset, s.box.lo.data(), 1);
+  h5::append_rows(p_.le_offset, &s.box.le_offset, 1);
+  h5::append_rows(p_.le_velocity, &s.box.le_velocity, 1);
+  if (write_contacts_) append_contacts(s);
+  h5::append_rows(p_.time, &s.time, 1);
+  h5::append_rows(p_.step, &s.step, 1);  // last: this row makes the frame visible to readers
+  ++frames_;
+  h5::flush(file_);
+}
+
+void H5mdWriter::flush() {
+  if (file_) h5::flush(file_);
+}
+
+void H5mdWriter::close() {
+  if (!file_) return;
+  h5::flush(file_);
+  p_ = Particles{};
+  c_ = Contacts{};
+  const hid_t id = file_.release();
+  if (H5Fclose(id) < 0) h5::fail(path_ + ":/", "cannot close file");
+}
+
+}  // namespace demcheck

@@ -1,0 +1,86 @@
+// SPDX-License-Identifier: MIT
+// H5MD 1.1 trajectory writer (spec: h5md.nongnu.org, release 1.1). One frame per append():
+//
+//   /h5md                      version = [1,1]; author/name; creator/{name, version}
+//   /particles/all/<element>   time-dependent elements {step int64[T], time double[T], value}:
+//       position, velocity, omega   value double[T][N][3]
+//       radius, mass                value double[T][N]
+//       id, fixed                   value int64[T][N]
+//       fluid_force                 value double[T][N][3]   (only when the first frame has one)
+//     every element's step/time is a hard link to position/step and position/time
+//   /particles/all/box         @dimension = 3 (positions are 3-vectors; 2D scenes have y = 0),
+//                              @boundary = String[3] of "periodic" / "none";
+//       edges value[T][3], offset (lower corner) value[T][3],
+//       lees_edwards_offset value[T], lees_edwards_velocity value[T]   (linked step/time too)
+//   /contacts                  (when meta.write_contacts) rows concatenated over frames:
+//       i, j int64[C]; force, branch double[C][3]; overlap double[C];
+//       offset int64[T+1] (frame k owns rows offset[k]..offset[k+1]); step int64[T]; time double[T]
+//   /observables               (left empty here)
+//   /parameters                scene = the scene text; @dimension; @units; provenance/@<key>
+//
+// Each append writes the values first and position/step last, then flushes the file, so a run
+// killed between appends leaves every appended frame readable, and a torn last frame shows up as
+// datasets one row longer than position/step (the reader ignores those rows).
+#pragma once
+#include <cstdint>
+#include <map>
+#include <string>
+
+#include "core/io/hdf5_handle.hpp"
+#include "core/io/snapshot.hpp"
+
+namespace demcheck {
+
+struct H5mdMeta {
+  std::string scene_text;                         // stored verbatim in /parameters/scene
+  std::string units_note;                         // e.g. "length d, density rho_p, stress P"
+  std::map<std::string, std::string> provenance;  // git revision, compiler, flags, seed, threads...
+  int dimension = 3;                              // 2 or 3; every appended Snapshot must agree
+  bool write_contacts = true;
+  std::string creator_version;
+};
+
+class H5mdWriter {
+ public:
+  // Creates (truncates) `path` and writes /h5md and /parameters. Throws IoError.
+  H5mdWriter(const std::string& path, const H5mdMeta& meta);
+  ~H5mdWriter();  // close(), swallowing errors: call close() to see them
+  H5mdWriter(H5mdWriter&&) noexcept = default;
+  H5mdWriter& operator=(H5mdWriter&&) noexcept = default;
+  H5mdWriter(const H5mdWriter&) = delete;
+  H5mdWriter& operator=(const H5mdWriter&) = delete;
+
+  // Appends one frame and flushes. The particle count, the boundary flags and the presence of a
+  // fluid force are fixed by the first frame; a later frame that differs throws IoError, as does a
+  // frame whose arrays disagree in length or whose dimension differs from meta.dimension.
+  void append(const Snapshot& s);
+  void flush();
+  void close();  // idempotent; append() after close() throws
+  std::size_t frames() const { return frames_; }
+
+ private:
+  void validate(const Snapshot& s) const;
+  void create_elements(const Snapshot& s);
+  h5::Dataset element(hid_t parent, const std::string& name, h5::Type type,
+                      const std::vector<hsize_t>& inner = {});
+  void append_contacts(const Snapshot& s);
+
+  std::string path_;
+  int dimension_ = 3;
+  bool write_contacts_ = true;
+  h5::File file_;
+  std::size_t n_ = 0, frames_ = 0;
+  std::int64_t contact_rows_ = 0;
+  bool started_ = false, fluid_ = false;
+  bool periodic_[3] = {false, false, false};
+
+  struct Particles {
+    h5::Dataset step, time, position, velocity, omega, radius, mass, id, fixed, fluid_force;
+    h5::Dataset edges, offset, le_offset, le_velocity;
+  } p_;
+  struct Contacts {
+    h5::Dataset i, j, force, branch, overlap, offset, step, time;
+  } c_;
+};
+
+}  // namespace demcheck

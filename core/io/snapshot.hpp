@@ -1,0 +1,43 @@
+// SPDX-License-Identifier: MIT
+// The one data type every producer (reference core, LAMMPS dumps, external H5MD files) hands to the
+// analysis: time, box, particles, contacts. It holds what coarse-graining needs and nothing more.
+#pragma once
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "core/geometry/vec.hpp"
+
+namespace demcheck {
+
+struct SnapshotBox {
+  Vec3 lo = Vec3::Zero();          // lower corner
+  Vec3 length = Vec3::Ones();      // edge lengths (in 2D the y edge is the slab thickness)
+  bool periodic[3] = {false, false, false};
+  double le_offset = 0.0;          // Lees-Edwards: x shift of the image above z (0 when unused)
+  double le_velocity = 0.0;        // Lees-Edwards: x velocity of the image above z (gdot * Lz)
+};
+
+struct SnapshotContact {
+  std::int64_t i = 0, j = 0;       // particle ids; j < 0 marks a wall contact (j = -1 - wall index)
+  Vec3 force = Vec3::Zero();       // force on i from j (j gets minus this)
+  Vec3 branch = Vec3::Zero();      // x_i - x_j, minimum image; for walls x_i - contact point
+  double overlap = 0.0;            // delta > 0
+};
+
+struct Snapshot {
+  std::int64_t step = 0;
+  double time = 0.0;
+  int dimension = 3;               // 2: motion confined to x-z
+  SnapshotBox box;
+  std::vector<std::int64_t> id;
+  std::vector<Vec3> position, velocity, omega;
+  std::vector<double> radius, mass;
+  std::vector<std::uint8_t> fixed; // 1 for glued/wall particles whose motion is prescribed
+  std::vector<SnapshotContact> contacts;
+  std::vector<Vec3> fluid_force;   // optional, empty when the scene has no fluid
+
+  std::size_t size() const { return id.size(); }
+};
+
+}  // namespace demcheck

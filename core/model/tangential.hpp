@@ -1,0 +1,63 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+#include <cmath>
+
+#include "core/model/contact_state.hpp"
+
+namespace demcheck {
+
+// Frictionless contacts: no tangential force and no history storage at all.
+struct TangentialNone {
+  static constexpr bool kHasHistory = false;
+  Vec3 eval(const ContactState&, const NormalResult&, Vec3&) const { return Vec3::Zero(); }
+};
+
+// Cundall-Strack tangential spring with Coulomb cap and tangential dashpot (physics.md §1.3):
+//   xi += v_t dt, then xi -= (xi . n) n   (projection onto the current tangent plane)
+//   k_t = kt0 * scale,  gamma_t = c_sqrt sqrt(m_eff k_t) + c_mass m_eff scale
+// LIGGGHTS (tangential_model_history.h): F_t = -k_t xi; if |F_t| > mu |F_n|: F_t scaled onto the
+//   cone, xi = -F_t / k_t (no dashpot while sliding); else F_t -= gamma_t v_t.
+// LAMMPS gran/*/history: F_t = -(k_t xi + gamma_t v_t); if |F_t| > mu |F_n|: F_t scaled onto the
+//   cone and xi = ratio (xi + gamma_t v_t / k_t) - gamma_t v_t / k_t.
+// |F_n| includes the damping part. The history grows with v_incr (the half-step velocity, exact
+// midpoint increment); the dashpot uses v_force.
+struct TangentialHistory {
+  static constexpr bool kHasHistory = true;
+  enum class Convention { Liggghts, Lammps };
+  double mu = 0;
+  double kt0 = 0;
+  double c_sqrt = 0;
+  double c_mass = 0;
+  Convention convention = Convention::Liggghts;
+
+  Vec3 eval(const ContactState& s, const NormalResult& nr, Vec3& xi) const {
+    const Vec3 vti = s.v_incr - s.v_incr.dot(s.n) * s.n;
+    const Vec3 vtf = s.v_force - s.v_force.dot(s.n) * s.n;
+    xi += vti * s.dt;
+    xi -= xi.dot(s.n) * s.n;
+    const double kt = kt0 * nr.scale;
+    const double gt = c_sqrt * std::sqrt(s.m_eff * kt) + c_mass * s.m_eff * nr.scale;
+    const double cap = mu * std::fabs(nr.fn);
+    if (convention == Convention::Liggghts) {
+      Vec3 ft = -kt * xi;
+      const double mag = ft.norm();
+      if (mag > cap) {
+        ft *= cap / mag;
+        xi = -ft / kt;
+        return ft;
+      }
+      return ft - gt * vtf;
+    }
+    Vec3 ft = -(kt * xi + gt * vtf);
+    const double mag = ft.norm();
+    if (mag > cap) {
+      const double ratio = cap / mag;
+      const Vec3 damp = (kt > 0) ? Vec3(gt * vtf / kt) : Vec3(Vec3::Zero());
+      xi = ratio * (xi + damp) - damp;
+      ft *= ratio;
+    }
+    return ft;
+  }
+};
+
+}  // namespace demcheck

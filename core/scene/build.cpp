@@ -1,0 +1,256 @@
+// SPDX-License-Identifier: MIT
+#include "core/scene/build.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "core/forces/gravity.hpp"
+#include "core/model/damping.hpp"
+#include "core/scene/packing.hpp"
+
+namespace demcheck {
+
+namespace {
+
+double mean_diameter(const Scene& sc) {
+  if (sc.particles.generate) return sc.particles.generate->mean_diameter;
+  double s = 0;
+  for (const auto& q : sc.particles.list) s += 2.0 * q.radius;
+  return s / static_cast<double>(sc.particles.list.size());
+}
+
+// Y* of a pair of identical particles of the scene's material.
+double hertz_y_eff(const Scene& sc) {
+  const NormalSpec& n = sc.normal;
+  if (n.youngs_modulus > 0) return n.youngs_modulus / (2.0 * (1.0 - n.poisson_ratio * n.poisson_ratio));
+  // F = k_H delta^{3/2} for a mean-size pair, k_H = (4/3) Y* sqrt(R*), R* = d/4 (physics.md §1.4).
+  return 3.0 * n.stiffness / (4.0 * std::sqrt(mean_diameter(sc) / 4.0));
+}
+
+void set_contact_model(const Scene& sc, System& s) {
+  ContactModel& m = s.model;
+  const NormalSpec& n = sc.normal;
+  const double zeta = n.damping == "restitution" ? zeta_from_restitution(n.restitution) : 0.0;
+  if (n.law == "linear") {
+    m.normal = ContactModel::Normal::Linear;
+    m.linear.kn = n.stiffness;
+    m.linear.c_sqrt = 2.0 * zeta;
+    m.linear.c_mass = n.damping == "lammps_gamman" ? n.gamman : 0.0;
+    m.linear.clip = n.clip_attractive;
+  } else {
+    m.normal = ContactModel::Normal::Hertz;
+    m.hertz.y_eff = hertz_y_eff(sc);
+    m.hertz.c_sqrt = 2.0 * std::sqrt(5.0 / 3.0) * zeta;  // LIGGGHTS: -2 sqrt(5/6) beta sqrt(2 Y* a m)
+    m.hertz.c_mass = n.damping == "lammps_gamman" ? n.gamman : 0.0;
+    m.hertz.clip = n.clip_attractive;
+    m.wall_y_eff = m.hertz.y_eff;  // a wall of the same material: Y* as for a pair, R* = R
+  }
+  const TangentialSpec& t = sc.tangential;
+  if (t.law == "none") {
+    m.tangential = ContactModel::Tangential::None;
+    return;
+  }
+  m.tangential = ContactModel::Tangential::History;
+  TangentialHistory& h = m.history;
+  h.mu = t.friction;
+  h.convention = t.convention == "lammps" ? TangentialHistory::Convention::Lammps
+                                          : TangentialHistory::Convention::Liggghts;
+  if (n.law == "linear") {
+    h.kt0 = t.stiffness_ratio * n.stiffness;
+    // gamma_t = r gamma_n: r c_sqrt sqrt(m k_n) = c_sqrt_t sqrt(m k_t)
+    h.c_sqrt = t.damping == "ratio" ? t.damping_ratio * m.linear.c_sqrt * std::sqrt(n.stiffness / h.kt0) : 0.0;
+    h.c_mass = t.damping == "ratio" ? t.damping_ratio * m.linear.c_mass : 0.0;
+  } else {
+    const double nu = n.poisson_ratio;
+    const double y = n.youngs_modulus > 0 ? n.youngs_modulus : m.hertz.y_eff * 2.0 * (1.0 - nu * nu);
+    const double g_eff = y / (4.0 * (2.0 - nu) * (1.0 + nu));  // G* of two identical particles
+    h.kt0 = 8.0 * g_eff;                                        // k_t = 8 G* sqrt(R* delta)
+    h.c_sqrt = t.damping == "ratio" ? t.damping_ratio * 2.0 * std::sqrt(5.0 / 6.0) * zeta : 0.0;
+  }
+  if (t.damping == "lammps_gammat") h.c_mass = t.gammat;
+}
+
+std::vector<double> draw_radii(const GeneratedParticles& g, std::size_t n, Random& rng) {
+  std::vector<double> r(n);
+  for (double& ri : r) ri = 0.5 * g.mean_diameter * (1.0 + g.spread * (2.0 * rng.uniform() - 1.0));
+  std::sort(r.begin(), r.end(), std::greater<>());  // large first: sequential addition packs denser
+  return r;
+}
+
+void add_particles(const Scene& sc, System& s) {
+  const ParticleSpec& ps = sc.particles;
+  Particles& p = s.particles;
+  Random rng(ps.seed);
+  std::vector<Vec3> obstacles;
+  std::vector<double> obstacle_r;
+  double zlo = s.box.lo.z(), zhi = s.box.lo.z() + s.box.length.z();
+  // Glued walls first: a band of grains packed as densely as sequential addition allows.
+  for (const WallSpec& w : sc.walls) {
+    if (w.type != "glued") continue;
+    if (!ps.generate) throw SceneError("glued walls need generated particles (their size distribution)");
+    const int group = static_cast<int>(s.groups.size());
+    s.groups.push_back({w.velocity, Vec3::Zero()});
+    PackingRequest req;
+    req.dimension = sc.dimension;
+    req.method = "random";
+    req.fill = true;
+    req.lo = s.box.lo;
+    req.hi = s.box.lo + s.box.length;
+    if (w.side == "bottom") { req.hi.z() = s.box.lo.z() + w.thickness; zlo = std::max(zlo, req.hi.z()); }
+    else { req.lo.z() = s.box.lo.z() + s.box.length.z() - w.thickness; zhi = std::min(zhi, req.lo.z()); }
+    const double area = sc.dimension == 2 ? s.box.length.x() : s.box.length.x() * s.box.length.y();
+    const double d = ps.generate->mean_diameter;
+    const std::size_t pool = static_cast<std::size_t>(4.0 * area * w.thickness / (d * d * (sc.dimension == 2 ? 1.0 : d))) + 8;
+    req.radii = draw_radii(*ps.generate, pool, rng);
+    std::vector<double> radii;
+    const auto xs = place_particles(s.box, req, rng, obstacles, obstacle_r, &radii);
+    for (std::size_t k = 0; k < xs.size(); ++k) {
+      add_particle(p, xs[k], radii[k], ps.density, ps.shape, group, w.velocity);
+      obstacles.push_back(xs[k]);
+      obstacle_r.push_back(radii[k]);
+    }
+  }
+  if (!ps.generate) {
+    bool any_fixed = false;
+    for (const auto& q : ps.list) any_fixed = any_fixed || q.fixed;
+    if (any_fixed) s.groups.push_back({Vec3::Zero(), Vec3::Zero()});
+    const int fixed_group = static_cast<int>(s.groups.size()) - 1;
+    for (const auto& q : ps.list)
+      add_particle(p, q.x, q.radius, ps.density, ps.shape, q.fixed ? fixed_group : -1, q.v, q.omega);
+    return;
+  }
+  const GeneratedParticles& g = *ps.generate;
+  PackingRequest req;
+  req.dimension = sc.dimension;
+  req.method = g.method;
+  req.lo = s.box.lo;
+  req.hi = s.box.lo + s.box.length;
+  req.lo.z() = zlo;
+  req.hi.z() = zhi;
+  if (g.region) {
+    req.lo = (*g.region)[0];
+    req.hi = (*g.region)[1];
+  }
+  req.radii = draw_radii(g, g.count, rng);
+  std::vector<Vec3> xs;
+  try {
+    xs = place_particles(s.box, req, rng, obstacles, obstacle_r);
+  } catch (const std::runtime_error& e) {
+    throw SceneError(fmt::format("{}: particles: {}", sc.source, e.what()));
+  }
+  const double zmid = s.box.lo.z() + 0.5 * s.box.length.z();
+  for (std::size_t k = 0; k < xs.size(); ++k) {
+    Vec3 v = Vec3::Zero(), w = Vec3::Zero();
+    if (g.temperature > 0) {
+      const double sd = std::sqrt(g.temperature);
+      v = Vec3(sd * rng.normal(), sc.dimension == 2 ? 0.0 : sd * rng.normal(), sd * rng.normal());
+    }
+    if (g.affine_shear) v.x() += sc.lees_edwards_rate * (xs[k].z() - zmid);
+    add_particle(p, xs[k], req.radii[k], ps.density, ps.shape, -1, v, w);
+  }
+}
+
+}  // namespace
+
+std::int64_t scene_steps(const Scene& sc, double dt) {
+  if (sc.steps > 0) return sc.steps;
+  return static_cast<std::int64_t>(std::llround(sc.duration / dt));
+}
+
+TimestepInfo timestep_info(const Scene& sc, const System& s) {
+  TimestepInfo info;
+  info.dt = s.dt;
+  const Particles& p = s.particles;
+  // The stiffest, lightest contact: the two smallest free particles (m_eff = m/2), or one
+  // against a wall or glued grain (m_eff = m) -- take the smaller m_eff.
+  double m_min = 0, r_min = 0;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (p.is_free(i) && (m_min == 0 || p.mass[i] < m_min)) {
+      m_min = p.mass[i];
+      r_min = p.radius[i];
+    }
+  if (m_min == 0) return info;
+  const double m_eff = 0.5 * m_min;
+  if (s.model.normal == ContactModel::Normal::Linear) {
+    const NormalLinear& L = s.model.linear;
+    const double zeta = std::min(0.999, L.c_sqrt / 2.0 + L.c_mass * m_eff / (2.0 * std::sqrt(m_eff * L.kn)));
+    info.t_contact = linear_contact_time(L.kn, m_eff, zeta);
+    info.omega_max = std::sqrt(L.kn / m_eff);
+  } else {
+    double v = sc.impact_speed;
+    if (v <= 0) {
+      for (std::size_t i = 0; i < p.size(); ++i) v = std::max(v, 2.0 * p.v[i].norm());
+      if (v <= 0) v = 1.0;
+    }
+    info.impact_speed = v;
+    const double y = s.model.hertz.y_eff, r_eff = 0.5 * r_min;
+    info.t_contact = hertz_contact_time(y, r_eff, m_eff, v);
+    const double dmax = hertz_max_overlap(y, r_eff, m_eff, v);
+    info.omega_max = std::sqrt(s.model.hertz.stiffness(r_eff, dmax) / m_eff);
+    const double nu = sc.normal.poisson_ratio;
+    const double youngs = sc.normal.youngs_modulus > 0 ? sc.normal.youngs_modulus : y * 2.0 * (1.0 - nu * nu);
+    info.t_rayleigh = rayleigh_time(r_min, sc.particles.density, youngs, nu);
+  }
+  return info;
+}
+
+System build_system(const Scene& sc, TimestepInfo* out) {
+  System s;
+  s.dimension = sc.dimension;
+  const double d = mean_diameter(sc);
+  s.box.lo = sc.origin;
+  s.box.length = sc.domain;
+  if (sc.dimension == 2) {  // the slab: thickness one mean diameter, centred on y = 0
+    s.box.lo.y() = -0.5 * d;
+    s.box.length.y() = d;
+  }
+  for (int a = 0; a < 3; ++a) s.box.periodic[a] = sc.periodic[a];
+  if (sc.lees_edwards_rate != 0) {
+    s.box.lees_edwards = true;
+    s.box.le_rate = sc.lees_edwards_rate;
+  }
+  // Resource bound: refuse before allocating (limits.max_particles).
+  if (sc.particles.generate && static_cast<std::int64_t>(sc.particles.generate->count) > sc.max_particles)
+    throw SceneError(fmt::format("{}: {} particles asked for, limit {}", sc.source, sc.particles.generate->count, sc.max_particles));
+  add_particles(sc, s);
+  set_contact_model(sc, s);
+  for (const WallSpec& w : sc.walls)
+    if (w.type == "plane") {
+      PlaneWall pw;
+      pw.name = w.name;
+      pw.normal = w.normal;
+      pw.point = w.point;
+      pw.velocity = w.velocity;
+      s.walls.push_back(pw);
+    }
+  if (sc.gravity) s.terms.push_back(std::make_unique<Gravity>(*sc.gravity));
+  s.velocity_in_forces = sc.velocity_in_forces == "half_step" ? VelocityInForces::HalfStep : VelocityInForces::Predicted;
+  s.neighbor_mode = sc.neighbor_mode == "brute_force" ? NeighborMode::BruteForce : NeighborMode::Verlet;
+  s.list = VerletList(sc.skin > 0 ? sc.skin : 0.2 * d);
+  // Periodic axes must hold the interaction range twice, or the minimum image is ambiguous.
+  const double reach = 2.0 * s.particles.max_radius() + s.list.skin();
+  for (int a = 0; a < 3; ++a)
+    if (s.box.periodic[a] && s.box.length[a] < 2.0 * reach)
+      throw SceneError(fmt::format("{}: domain: the periodic {} edge {:.4g} is shorter than twice the interaction range "
+                                   "(largest diameter + skin = {:.4g})", sc.source, "xyz"[a], s.box.length[a], reach));
+
+  s.dt = sc.dt;
+  TimestepInfo info = timestep_info(sc, s);
+  if (sc.dt_over_tc > 0) {
+    s.dt = sc.dt_over_tc * info.t_contact;
+    info.dt = s.dt;
+  }
+  if (info.omega_max > 0 && s.dt * info.omega_max > kStabilityLimit)
+    throw SceneError(fmt::format(
+        "{}: time: dt = {:.4g} is past the stability limit: dt * omega_max = {:.3g} > {} "
+        "(omega_max = sqrt(k/m_eff) = {:.4g}; dt/t_c = {:.3g}, t_c = {:.4g}). Lower dt below {:.4g} "
+        "(dt_over_tc <= {:.3g}) or soften the contacts.",
+        sc.source, s.dt, s.dt * info.omega_max, kStabilityLimit, info.omega_max, info.dt_over_tc(), info.t_contact,
+        kStabilityLimit / info.omega_max, kStabilityLimit / info.omega_max / info.t_contact));
+  if (out) *out = info;
+  return s;
+}
+
+}  // namespace demcheck

@@ -1,0 +1,109 @@
+// SPDX-License-Identifier: MIT
+// A validated scene: what the YAML file says, in the core's terms, before anything is allocated.
+// load_scene() fills it (every error names file:line:column and the key); build_system() turns it
+// into a System that runs only the physics the scene names.
+#pragma once
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/geometry/vec.hpp"
+#include "core/system/particles.hpp"
+
+namespace demcheck {
+
+struct ExplicitParticle {
+  Vec3 x = Vec3::Zero(), v = Vec3::Zero(), omega = Vec3::Zero();
+  double radius = 0.5;
+  bool fixed = false;  // glued in place (rigid group 0 at rest unless the wall says otherwise)
+};
+
+struct GeneratedParticles {
+  std::size_t count = 0;
+  double mean_diameter = 1.0;
+  double spread = 0.0;         // diameters uniform in mean * [1 - spread, 1 + spread]
+  std::string method = "random";  // random (sequential addition) | lattice
+  std::optional<std::array<Vec3, 2>> region;  // default: the domain (between glued walls)
+  double temperature = 0.0;    // initial Maxwellian velocity fluctuation variance per component
+  bool affine_shear = false;   // start with the Lees-Edwards affine velocity profile
+};
+
+struct ParticleSpec {
+  Shape shape = Shape::Sphere;
+  double density = 1.0;
+  std::uint64_t seed = 1;
+  std::vector<ExplicitParticle> list;   // explicit particles, or
+  std::optional<GeneratedParticles> generate;
+};
+
+struct NormalSpec {
+  std::string law = "linear";        // linear | hertz
+  double stiffness = 0;              // linear: k_n; hertz: k_H of a mean-size pair (F = k_H delta^1.5)
+  double youngs_modulus = 0;         // hertz: material Y (alternative to stiffness)
+  double poisson_ratio = 0.3;        // hertz
+  std::string damping = "restitution";  // restitution | lammps_gamman | none
+  double restitution = 1.0;
+  double gamman = 0;                 // lammps_gamman: LAMMPS gran/* gamman [1/time]
+  bool clip_attractive = false;
+};
+
+struct TangentialSpec {
+  std::string law = "none";          // none | history
+  double friction = 0;               // Coulomb mu_c
+  double stiffness_ratio = 0.5;      // linear: k_t / k_n (hertz: k_t = 8 G* a from the material)
+  std::string damping = "ratio";     // ratio (gamma_t = damping_ratio * gamma_n) | lammps_gammat | none
+  double damping_ratio = 1.0;
+  double gammat = 0;                 // lammps_gammat: LAMMPS gammat [1/time]
+  std::string convention = "liggghts";  // liggghts | lammps (sliding rule, see tangential.hpp)
+};
+
+struct WallSpec {
+  std::string type = "plane";        // plane | glued
+  std::string name;
+  Vec3 normal = Vec3::UnitZ(), point = Vec3::Zero(), velocity = Vec3::Zero();
+  std::string side = "bottom";       // glued: bottom | top (of the z range)
+  double thickness = 3.0;            // glued: band thickness
+};
+
+struct Scene {
+  std::string name;
+  std::string source;                // file name (or embedded:NAME)
+  std::string text;                  // the YAML text, stored with every output
+  std::string units;
+  int dimension = 3;
+  ParticleSpec particles;
+  NormalSpec normal;
+  TangentialSpec tangential;
+  Vec3 domain = Vec3::Ones();        // box edges (2D: y edge = slab thickness = mean diameter)
+  Vec3 origin = Vec3::Zero();
+  bool periodic[3] = {false, false, false};
+  double lees_edwards_rate = 0;      // > 0: Lees-Edwards images with this shear rate
+  std::vector<WallSpec> walls;
+  std::optional<Vec3> gravity;
+  // time
+  double dt = 0, dt_over_tc = 0;     // one of them > 0
+  double duration = 0;
+  std::int64_t steps = 0;            // one of duration/steps > 0
+  std::string velocity_in_forces = "predicted";
+  double impact_speed = 0;           // Hertz: speed for t_c (default: from the initial velocities)
+  // neighbour search
+  double skin = 0;                   // default 0.1 * mean diameter
+  std::string neighbor_mode = "verlet";
+  // output
+  std::string output_file;           // empty: no output
+  double output_every = 0;           // time between frames (0: first and last only)
+  bool output_contacts = true;
+  bool xdmf = true;
+  std::string lammps_dump;           // empty: none
+  // stability
+  double max_overlap_fraction = 0.2; // stop when delta / R_min exceeds it
+  std::int64_t check_every = 100;
+  std::int64_t max_particles = 5'000'000;  // resource bound, refused before allocating
+};
+
+// Parse and validate a scene file or text. Throws InputError (file:line:column, key, expected).
+Scene load_scene_file(const std::string& path);
+Scene load_scene_text(const std::string& text, const std::string& name);
+
+}  // namespace demcheck

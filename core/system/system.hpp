@@ -1,0 +1,65 @@
+// SPDX-License-Identifier: MIT
+// Everything that evolves in a run: box, particles, rigid groups, walls, the contact model and the
+// neighbour list with its tangential histories, plus the list of non-contact force terms.
+#pragma once
+#include <memory>
+#include <vector>
+
+#include "core/forces/force_term.hpp"
+#include "core/geometry/box.hpp"
+#include "core/model/normal_hertz.hpp"
+#include "core/model/normal_linear.hpp"
+#include "core/model/tangential.hpp"
+#include "core/neighbor/verlet_list.hpp"
+#include "core/system/particles.hpp"
+#include "core/system/walls.hpp"
+
+namespace demcheck {
+
+// The contact model a scene picks once at start; the force loop is instantiated for the pair
+// (normal law, tangential law) so the inner loop has no per-contact branching on the law.
+struct ContactModel {
+  enum class Normal { Linear, Hertz };
+  enum class Tangential { None, History };
+  Normal normal = Normal::Linear;
+  Tangential tangential = Tangential::None;
+  NormalLinear linear;
+  NormalHertz hertz;
+  TangentialHistory history;
+  double wall_y_eff = 0;  // Hertz: Y* of a particle-wall contact
+};
+
+// Which velocity the velocity-dependent contact forces (dashpots) see at step n+1.
+//  HalfStep: v(n+1/2), as LAMMPS fix nve/sphere does (first order in dt for damped contacts).
+//  Predicted: v(n+1/2) + dt/2 a(n), an O(dt^2) estimate of v(n+1), consistent with velocity
+//  Verlet's final half kick. The tangential history always grows with v(n+1/2) (midpoint rule).
+enum class VelocityInForces { HalfStep, Predicted };
+
+enum class NeighborMode { Verlet, BruteForce };
+
+struct System {
+  int dimension = 3;
+  Box box;
+  Particles particles;
+  std::vector<RigidGroup> groups;
+  std::vector<PlaneWall> walls;
+  ContactModel model;
+  VelocityInForces velocity_in_forces = VelocityInForces::Predicted;
+  NeighborMode neighbor_mode = NeighborMode::Verlet;
+  std::vector<std::unique_ptr<ForceTerm>> terms;
+
+  double dt = 0;
+  double time = 0;
+  long step = 0;
+  double time0 = 0;  // time and step at which the current dt took effect (time = time0 + (step - step0) dt)
+  long step0 = 0;
+
+  VerletList list{0.1};
+  std::vector<Vec3> pair_history;               // aligned with list.pairs()
+  std::vector<std::vector<Vec3>> wall_history;  // [wall][particle]
+
+  // Scratch: the velocities the contact forces see this step (Predicted mode).
+  std::vector<Vec3> v_force, omega_force;
+};
+
+}  // namespace demcheck

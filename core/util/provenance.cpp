@@ -1,0 +1,22 @@
+// SPDX-License-Identifier: MIT
+#include "core/util/provenance.hpp"
+
+#include <unistd.h>
+
+#include "core/provenance_build.hpp"
+
+namespace demcheck {
+
+std::map<std::string, std::string> provenance() {
+  char host[256] = {0};
+  if (gethostname(host, sizeof(host) - 1) != 0) host[0] = 0;
+  return {{"version", DEMCHECK_VERSION},
+          {"git_revision", DEMCHECK_GIT_REVISION},
+          {"compiler", DEMCHECK_COMPILER},
+          {"cxx_flags", DEMCHECK_CXX_FLAGS},
+          {"build_type", DEMCHECK_BUILD_TYPE},
+          {"host", host},
+          {"threads", "1"}};
+}
+
+}  // namespace demcheck
