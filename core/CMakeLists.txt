@@ -6,7 +6,8 @@ file(GLOB_RECURSE DEMCHECK_CORE_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/model/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/neighbor/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/forces/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/integrate/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/scene/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/io/*.cpp
-     ${CMAKE_CURRENT_SOURCE_DIR}/analysis/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/util/*.cpp)
+     ${CMAKE_CURRENT_SOURCE_DIR}/analysis/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/util/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/verify/*.cpp)
 
 # Embedded default scenes: every core/scene/embedded/*.yaml is compiled into the binary.
 file(GLOB DEMCHECK_EMBEDDED_SCENES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/scene/embedded/*.yaml)

@@ -5,6 +5,7 @@
 
 #include <iostream>
 
+#include "core/cli/verify.hpp"
 #include "core/integrate/run.hpp"
 #include "core/io/io_error.hpp"
 #include "core/scene/embedded.hpp"
@@ -68,6 +69,13 @@ int main(int argc, char** argv) {
   auto* check = app.add_subcommand("check", "validate a scene file without running it");
   check->add_option("scene", check_path, "scene YAML file, or embedded:NAME")->required();
 
+  std::string verify_filter, verify_json;
+  bool verify_list = false;
+  auto* verify = app.add_subcommand("verify", "run the analytic contact suite and print expected, measured, error, tolerance");
+  verify->add_option("-f,--filter", verify_filter, "only cases whose name contains this");
+  verify->add_option("--json", verify_json, "also write the results as JSON");
+  verify->add_flag("--list", verify_list, "list the cases without running them");
+
   auto* scenes = app.add_subcommand("scenes", "list the embedded scenes");
   std::string show_name;
   auto* show = app.add_subcommand("show", "print an embedded scene's YAML");
@@ -85,6 +93,7 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (*run) return cmd_run(scene_path, out, !no_progress);
+    if (*verify) return cmd_verify(verify_filter, verify_json, verify_list);
     if (*check) {
       Scene sc = load(check_path);
       TimestepInfo ti;

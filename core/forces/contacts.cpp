@@ -52,10 +52,10 @@ class ContactLoop final : public ContactForces {
 
   // Velocities the dashpots see (v_force) and the ones that grow the history (v, half step).
   static const Vec3& vf(const System& s, std::size_t i) {
-    return s.velocity_in_forces == VelocityInForces::Predicted ? s.v_force[i] : s.particles.v[i];
+    return s.scheme == ContactScheme::Consistent ? s.v_force[i] : s.particles.v[i];
   }
   static const Vec3& wf(const System& s, std::size_t i) {
-    return s.velocity_in_forces == VelocityInForces::Predicted ? s.omega_force[i] : s.particles.omega[i];
+    return s.scheme == ContactScheme::Consistent ? s.omega_force[i] : s.particles.omega[i];
   }
 
   void pair(System& sys, std::size_t i, std::size_t j, Vec3& xi, std::vector<SnapshotContact>* collect) {
@@ -85,7 +85,7 @@ class ContactLoop final : public ContactForces {
 
     const NormalResult nr = normal_.eval(s);
     const Vec3 ft = tang_.eval(s, nr, xi);
-    const Vec3 force = nr.fn * s.n + ft;
+    const Vec3 force = (nr.fn + (event_weight(sys, s) - 1.0) * nr.jump) * s.n + ft;
     p.f[i] += force;
     p.f[j] -= force;
     if (Tangential::kHasHistory) {
@@ -120,13 +120,27 @@ class ContactLoop final : public ContactForces {
         Vec3 dummy = Vec3::Zero();
         const NormalResult nr = eval_wall(s);
         const Vec3 ft = tang_.eval(s, nr, hist ? hist[i] : dummy);
-        const Vec3 force = nr.fn * s.n + ft;
+        const Vec3 force = (nr.fn + (event_weight(sys, s) - 1.0) * nr.jump) * s.n + ft;
         p.f[i] += force;
         wall.force -= force;
         if (Tangential::kHasHistory) p.torque[i] -= p.radius[i] * s.n.cross(ft);
         if (collect) collect->push_back({p.id[i], -1 - static_cast<std::int64_t>(w), force, h * s.n, s.delta});
       }
     }
+  }
+
+  // Sub-step event correction (Consistent scheme). Velocity Verlet applies the force of step n+1
+  // over [t_{n+1} - dt/2, t_{n+1} + dt/2]. A contact force that switches on (or off) at the
+  // geometric contact time t0 inside a step -- the dashpot force jumps there -- is then applied
+  // for dt instead of dt/2 + tau, tau = |t0 - t_{n+1}| = delta / |v_n|: a first-order error per
+  // contact. Weighting the jumping part of the force (NormalResult::jump) in that one step by
+  // 1/2 + tau/dt removes it; the continuous part is left to the midpoint rule. The weight is 1 for
+  // every step whose contact lasts longer than dt on the side in question.
+  static double event_weight(const System& sys, const ContactState& s) {
+    if (sys.scheme != ContactScheme::Consistent || sys.dt <= 0) return 1.0;
+    const double vn = std::fabs(s.v_force.dot(s.n));
+    if (vn * sys.dt <= s.delta) return 1.0;
+    return 0.5 + s.delta / (vn * sys.dt);
   }
 
   NormalResult eval_wall(const ContactState& s) const {

@@ -41,6 +41,8 @@ void VelocityVerlet::setup(std::vector<SnapshotContact>* collect) {
   s.dt = 0;  // no history increment in the set-up force call
   compute_forces(collect);
   s.dt = dt;
+  s.f_prev = p.f;  // no earlier force: the extrapolation starts from a constant force
+  s.t_prev = p.torque;
 }
 
 void VelocityVerlet::step(std::vector<SnapshotContact>* collect) {
@@ -62,12 +64,15 @@ void VelocityVerlet::step(std::vector<SnapshotContact>* collect) {
   s.box.advance(dt);
   s.list.advance_offset(s.box.le_velocity() * dt);
 
-  if (s.velocity_in_forces == VelocityInForces::Predicted) {
-    // v(n+1) ~ v(n+1/2) + dt/2 F(n)/m: the forces of the previous step are still in f.
+  if (s.scheme == ContactScheme::Consistent) {
+    // v(n+1) ~ v(n+1/2) + dt/2 (2 F(n) - F(n-1)) / m: the forces of the previous step are still in f.
+    // Second-order extrapolation of the force to the end of the step: F(n+1/2..n+1) ~ 2F(n) - F(n-1).
     for (std::size_t i = 0; i < n; ++i) {
-      s.v_force[i] = p.v[i] + h * p.inv_mass[i] * p.f[i];
-      s.omega_force[i] = p.omega[i] + h * p.inv_inertia[i] * p.torque[i];
+      s.v_force[i] = p.v[i] + h * p.inv_mass[i] * (2.0 * p.f[i] - s.f_prev[i]);
+      s.omega_force[i] = p.omega[i] + h * p.inv_inertia[i] * (2.0 * p.torque[i] - s.t_prev[i]);
     }
+    s.f_prev = p.f;
+    s.t_prev = p.torque;
   }
   refresh_neighbors(false);
   compute_forces(collect);

@@ -17,9 +17,12 @@ struct ContactState {
 
 // Normal part of the force on i: fn * n (fn > 0 repulsive). `scale` is the factor the law applies
 // to tangential stiffness and damping (1 for linear, sqrt(R_eff delta) for Hertz).
+// `jump` is the part of fn that does not vanish as delta -> 0 (the linear dashpot): the force
+// switches on and off with it at the contact's start and end (see the Consistent scheme).
 struct NormalResult {
   double fn = 0;
   double scale = 1;
+  double jump = 0;
 };
 
 }  // namespace demcheck

@@ -25,7 +25,7 @@ struct NormalHertz {
     const double gamma = c_sqrt * std::sqrt(s.m_eff * y * a) + c_mass * s.m_eff * a;
     double fn = (4.0 / 3.0) * y * a * s.delta - gamma * vn;
     if (clip && fn < 0) fn = 0;
-    return {fn, a};
+    return {fn, a, 0.0};  // both parts vanish with delta: no jump
   }
   NormalResult eval(const ContactState& s) const { return eval(s, y_eff); }
   double stiffness(double r_eff, double delta) const { return 2.0 * y_eff * std::sqrt(r_eff * delta); }

@@ -21,9 +21,10 @@ struct NormalLinear {
   NormalResult eval(const ContactState& s) const {
     const double vn = s.v_force.dot(s.n);
     const double gamma = c_sqrt * std::sqrt(s.m_eff * kn) + c_mass * s.m_eff;
-    double fn = kn * s.delta - gamma * vn;
+    const double elastic = kn * s.delta;
+    double fn = elastic - gamma * vn;
     if (clip && fn < 0) fn = 0;
-    return {fn, 1.0};
+    return {fn, 1.0, fn - elastic};
   }
   // Stiffness seen by a contact (for the time-step limit): dF/d delta.
   double stiffness(double /*r_eff*/, double /*delta*/) const { return kn; }

@@ -16,19 +16,25 @@ struct TangentialNone {
 //   xi += v_t dt, then xi -= (xi . n) n   (projection onto the current tangent plane)
 //   k_t = kt0 * scale,  gamma_t = c_sqrt sqrt(m_eff k_t) + c_mass m_eff scale
 // LIGGGHTS (tangential_model_history.h): F_t = -k_t xi; if |F_t| > mu |F_n|: F_t scaled onto the
-//   cone, xi = -F_t / k_t (no dashpot while sliding); else F_t -= gamma_t v_t.
+//   cone, xi = -F_t / k_t (no dashpot while sliding); else F_t -= gamma_t v_t. Only the spring is
+//   capped, so spring + dashpot can exceed mu |F_n| for a step when a contact starts sliding.
 // LAMMPS gran/*/history: F_t = -(k_t xi + gamma_t v_t); if |F_t| > mu |F_n|: F_t scaled onto the
-//   cone and xi = ratio (xi + gamma_t v_t / k_t) - gamma_t v_t / k_t.
+//   cone and xi = ratio (xi + gamma_t v_t / k_t) - gamma_t v_t / k_t. Coulomb holds strictly, but
+//   the dashpot is folded into xi: when k_t changes along the contact (Hertz, k_t ~ sqrt(delta)),
+//   the stored xi then pushes the wrong way for a few steps after sliding starts.
+// Coulomb (the core's default): trial F_t = -(k_t xi + gamma_t v_t); if |F_t| > mu |F_n|: F_t
+//   scaled onto the cone and xi = -F_t / k_t (the spring alone carries the sliding force, the
+//   dashpot is off while sliding). Coulomb holds strictly and xi stays a pure spring elongation.
 // |F_n| includes the damping part. The history grows with v_incr (the half-step velocity, exact
 // midpoint increment); the dashpot uses v_force.
 struct TangentialHistory {
   static constexpr bool kHasHistory = true;
-  enum class Convention { Liggghts, Lammps };
+  enum class Convention { Coulomb, Liggghts, Lammps };
   double mu = 0;
   double kt0 = 0;
   double c_sqrt = 0;
   double c_mass = 0;
-  Convention convention = Convention::Liggghts;
+  Convention convention = Convention::Coulomb;
 
   Vec3 eval(const ContactState& s, const NormalResult& nr, Vec3& xi) const {
     const Vec3 vti = s.v_incr - s.v_incr.dot(s.n) * s.n;
@@ -50,6 +56,13 @@ struct TangentialHistory {
     }
     Vec3 ft = -(kt * xi + gt * vtf);
     const double mag = ft.norm();
+    if (convention == Convention::Coulomb) {
+      if (mag > cap) {
+        ft *= cap / mag;
+        xi = (kt > 0) ? Vec3(-ft / kt) : Vec3(Vec3::Zero());
+      }
+      return ft;
+    }
     if (mag > cap) {
       const double ratio = cap / mag;
       const Vec3 damp = (kt > 0) ? Vec3(gt * vtf / kt) : Vec3(Vec3::Zero());

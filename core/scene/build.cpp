@@ -22,16 +22,16 @@ double mean_diameter(const Scene& sc) {
 }
 
 // Y* of a pair of identical particles of the scene's material.
-double hertz_y_eff(const Scene& sc) {
-  const NormalSpec& n = sc.normal;
+double hertz_y_eff(const NormalSpec& n, double d) {
   if (n.youngs_modulus > 0) return n.youngs_modulus / (2.0 * (1.0 - n.poisson_ratio * n.poisson_ratio));
   // F = k_H delta^{3/2} for a mean-size pair, k_H = (4/3) Y* sqrt(R*), R* = d/4 (physics.md §1.4).
-  return 3.0 * n.stiffness / (4.0 * std::sqrt(mean_diameter(sc) / 4.0));
+  return 3.0 * n.stiffness / (4.0 * std::sqrt(d / 4.0));
 }
 
-void set_contact_model(const Scene& sc, System& s) {
-  ContactModel& m = s.model;
-  const NormalSpec& n = sc.normal;
+}  // namespace
+
+ContactModel make_contact_model(const NormalSpec& n, const TangentialSpec& t, double mean_diameter) {
+  ContactModel m;
   const double zeta = n.damping == "restitution" ? zeta_from_restitution(n.restitution) : 0.0;
   if (n.law == "linear") {
     m.normal = ContactModel::Normal::Linear;
@@ -41,22 +41,22 @@ void set_contact_model(const Scene& sc, System& s) {
     m.linear.clip = n.clip_attractive;
   } else {
     m.normal = ContactModel::Normal::Hertz;
-    m.hertz.y_eff = hertz_y_eff(sc);
+    m.hertz.y_eff = hertz_y_eff(n, mean_diameter);
     m.hertz.c_sqrt = 2.0 * std::sqrt(5.0 / 3.0) * zeta;  // LIGGGHTS: -2 sqrt(5/6) beta sqrt(2 Y* a m)
     m.hertz.c_mass = n.damping == "lammps_gamman" ? n.gamman : 0.0;
     m.hertz.clip = n.clip_attractive;
     m.wall_y_eff = m.hertz.y_eff;  // a wall of the same material: Y* as for a pair, R* = R
   }
-  const TangentialSpec& t = sc.tangential;
   if (t.law == "none") {
     m.tangential = ContactModel::Tangential::None;
-    return;
+    return m;
   }
   m.tangential = ContactModel::Tangential::History;
   TangentialHistory& h = m.history;
   h.mu = t.friction;
-  h.convention = t.convention == "lammps" ? TangentialHistory::Convention::Lammps
-                                          : TangentialHistory::Convention::Liggghts;
+  h.convention = t.convention == "lammps"     ? TangentialHistory::Convention::Lammps
+                 : t.convention == "liggghts" ? TangentialHistory::Convention::Liggghts
+                                              : TangentialHistory::Convention::Coulomb;
   if (n.law == "linear") {
     h.kt0 = t.stiffness_ratio * n.stiffness;
     // gamma_t = r gamma_n: r c_sqrt sqrt(m k_n) = c_sqrt_t sqrt(m k_t)
@@ -70,7 +70,10 @@ void set_contact_model(const Scene& sc, System& s) {
     h.c_sqrt = t.damping == "ratio" ? t.damping_ratio * 2.0 * std::sqrt(5.0 / 6.0) * zeta : 0.0;
   }
   if (t.damping == "lammps_gammat") h.c_mass = t.gammat;
+  return m;
 }
+
+namespace {
 
 std::vector<double> draw_radii(const GeneratedParticles& g, std::size_t n, Random& rng) {
   std::vector<double> r(n);
@@ -215,7 +218,7 @@ System build_system(const Scene& sc, TimestepInfo* out) {
   if (sc.particles.generate && static_cast<std::int64_t>(sc.particles.generate->count) > sc.max_particles)
     throw SceneError(fmt::format("{}: {} particles asked for, limit {}", sc.source, sc.particles.generate->count, sc.max_particles));
   add_particles(sc, s);
-  set_contact_model(sc, s);
+  s.model = make_contact_model(sc.normal, sc.tangential, d);
   for (const WallSpec& w : sc.walls)
     if (w.type == "plane") {
       PlaneWall pw;
@@ -226,7 +229,7 @@ System build_system(const Scene& sc, TimestepInfo* out) {
       s.walls.push_back(pw);
     }
   if (sc.gravity) s.terms.push_back(std::make_unique<Gravity>(*sc.gravity));
-  s.velocity_in_forces = sc.velocity_in_forces == "half_step" ? VelocityInForces::HalfStep : VelocityInForces::Predicted;
+  s.scheme = sc.scheme == "lammps" ? ContactScheme::Lammps : ContactScheme::Consistent;
   s.neighbor_mode = sc.neighbor_mode == "brute_force" ? NeighborMode::BruteForce : NeighborMode::Verlet;
   s.list = VerletList(sc.skin > 0 ? sc.skin : 0.2 * d);
   // Periodic axes must hold the interaction range twice, or the minimum image is ambiguous.

@@ -29,6 +29,9 @@ class SceneError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// The contact model a scene's contact section maps to (e -> damping, stiffness -> constants).
+ContactModel make_contact_model(const NormalSpec& normal, const TangentialSpec& tangential, double mean_diameter);
+
 // Builds the system. Throws SceneError for requests that cannot be met (impossible packing,
 // dt past the stability limit), naming the numbers.
 System build_system(const Scene& scene, TimestepInfo* info = nullptr);

@@ -115,7 +115,7 @@ void load_contact(const MapReader& m, Scene& sc) {
                              t->has("gammat") ? "lammps_gammat" : "ratio");
       if (ts.damping == "ratio") ts.damping_ratio = t->nonnegative_or<double>("damping_ratio", 1.0);
       if (ts.damping == "lammps_gammat") ts.gammat = t->nonnegative<double>("gammat");
-      ts.convention = t->choice("convention", {"liggghts", "lammps"}, "liggghts");
+      ts.convention = t->choice("convention", {"coulomb", "lammps", "liggghts"}, "coulomb");
       if (ts.friction == 0)
         throw t->error("friction", "friction 0 with law: history stores a history that never acts; use law: none");
     }
@@ -177,7 +177,7 @@ void load_time(const MapReader& t, Scene& sc) {
   if (has_dur == has_steps) throw t.error_here("give exactly one of 'duration' or 'steps'");
   if (has_dur) sc.duration = t.positive<double>("duration");
   else sc.steps = t.positive<std::int64_t>("steps");
-  sc.velocity_in_forces = t.choice("velocity_in_forces", {"predicted", "half_step"}, "predicted");
+  sc.scheme = t.choice("scheme", {"consistent", "lammps"}, "consistent");
   sc.impact_speed = t.positive_or<double>("impact_speed", 0.0);
   t.finish();
 }

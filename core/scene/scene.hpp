@@ -55,7 +55,7 @@ struct TangentialSpec {
   std::string damping = "ratio";     // ratio (gamma_t = damping_ratio * gamma_n) | lammps_gammat | none
   double damping_ratio = 1.0;
   double gammat = 0;                 // lammps_gammat: LAMMPS gammat [1/time]
-  std::string convention = "liggghts";  // liggghts | lammps (sliding rule, see tangential.hpp)
+  std::string convention = "coulomb";  // coulomb | lammps | liggghts (sliding rule, see tangential.hpp)
 };
 
 struct WallSpec {
@@ -85,7 +85,7 @@ struct Scene {
   double dt = 0, dt_over_tc = 0;     // one of them > 0
   double duration = 0;
   std::int64_t steps = 0;            // one of duration/steps > 0
-  std::string velocity_in_forces = "predicted";
+  std::string scheme = "consistent";    // consistent | lammps (see ContactScheme)
   double impact_speed = 0;           // Hertz: speed for t_c (default: from the initial velocities)
   // neighbour search
   double skin = 0;                   // default 0.1 * mean diameter

@@ -29,11 +29,14 @@ struct ContactModel {
   double wall_y_eff = 0;  // Hertz: Y* of a particle-wall contact
 };
 
-// Which velocity the velocity-dependent contact forces (dashpots) see at step n+1.
-//  HalfStep: v(n+1/2), as LAMMPS fix nve/sphere does (first order in dt for damped contacts).
-//  Predicted: v(n+1/2) + dt/2 a(n), an O(dt^2) estimate of v(n+1), consistent with velocity
-//  Verlet's final half kick. The tangential history always grows with v(n+1/2) (midpoint rule).
-enum class VelocityInForces { HalfStep, Predicted };
+// How contact forces are timed within the velocity Verlet step.
+//  Lammps: the dashpots see the half-step velocity v(n+1/2), exactly as LAMMPS fix nve/sphere;
+//    first order in dt for damped contacts (lammps.md, accuracy table).
+//  Consistent: the dashpots see v(n+1/2) + dt/2 (2 a(n) - a(n-1)), an O(dt^3) estimate of
+//    v(n+1) consistent with the final half kick, and a contact that opens or closes inside a step has its force
+//    weighted by the part of the step it acts (sub-step event correction, see contacts.cpp).
+//  In both, the tangential history grows with v(n+1/2) (midpoint rule).
+enum class ContactScheme { Consistent, Lammps };
 
 enum class NeighborMode { Verlet, BruteForce };
 
@@ -44,7 +47,7 @@ struct System {
   std::vector<RigidGroup> groups;
   std::vector<PlaneWall> walls;
   ContactModel model;
-  VelocityInForces velocity_in_forces = VelocityInForces::Predicted;
+  ContactScheme scheme = ContactScheme::Consistent;
   NeighborMode neighbor_mode = NeighborMode::Verlet;
   std::vector<std::unique_ptr<ForceTerm>> terms;
 
@@ -58,8 +61,10 @@ struct System {
   std::vector<Vec3> pair_history;               // aligned with list.pairs()
   std::vector<std::vector<Vec3>> wall_history;  // [wall][particle]
 
-  // Scratch: the velocities the contact forces see this step (Predicted mode).
+  // Consistent scheme: the velocities the dashpots see this step, and the previous step's forces
+  // and torques for the extrapolation (part of the state: a restart must restore them).
   std::vector<Vec3> v_force, omega_force;
+  std::vector<Vec3> f_prev, t_prev;
 };
 
 }  // namespace demcheck

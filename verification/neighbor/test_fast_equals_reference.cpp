@@ -79,7 +79,7 @@ TEST(FastEqualsReference, ForcesAndTorquesMatchTheQuadraticLoop) {
     for (int k = 0; k < 25; ++k) vv.step();  // grow some tangential history first
     // Both loops see the half-step velocities. Reference first: it reads the histories without
     // advancing them.
-    s.velocity_in_forces = VelocityInForces::HalfStep;
+    s.scheme = ContactScheme::Lammps;
     vv.reference_forces();
     const auto fr = s.particles.f, tr = s.particles.torque;
     // Recompute the fast forces on the very same state: one more step would move particles, so
