@@ -75,6 +75,8 @@ int main(int argc, char** argv) {
   verify->add_option("-f,--filter", verify_filter, "only cases whose name contains this");
   verify->add_option("--json", verify_json, "also write the results as JSON");
   verify->add_flag("--list", verify_list, "list the cases without running them");
+  bool verify_wp = false;
+  verify->add_flag("--work-precision", verify_wp, "print the error-against-run-time table (t_c/dt = 10..500) instead");
 
   auto* scenes = app.add_subcommand("scenes", "list the embedded scenes");
   std::string show_name;
@@ -93,7 +95,7 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (*run) return cmd_run(scene_path, out, !no_progress);
-    if (*verify) return cmd_verify(verify_filter, verify_json, verify_list);
+    if (*verify) return verify_wp ? cmd_work_precision(verify_json) : cmd_verify(verify_filter, verify_json, verify_list);
     if (*check) {
       Scene sc = load(check_path);
       TimestepInfo ti;

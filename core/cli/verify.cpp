@@ -10,6 +10,7 @@
 #include "core/util/atomic_file.hpp"
 #include "core/util/provenance.hpp"
 #include "core/verify/analytic_suite.hpp"
+#include "core/verify/work_precision.hpp"
 
 namespace demcheck {
 
@@ -40,6 +41,53 @@ int cmd_verify(const std::string& filter, const std::string& json_path, bool lis
   fmt::print("(r: relative error)\n{} passed, {} failed\n", total - failed, failed);
   if (!json_path.empty()) write_file_atomically(json_path, j.dump(2) + "\n");
   return failed == 0 ? 0 : 1;
+}
+
+namespace {
+// Debian LAMMPS (29 Sep 2021) on the same impact, lammps.md "Accuracy against time step":
+// relative errors of e and t_c for Hooke (e = 0.9) and for its Tsuji-Hertz, at N = t_c/dt.
+struct LammpsRow { double n, hooke_e, hooke_tc, hertz_e, hertz_tc; };
+const LammpsRow kLammps[] = {{10, 6.09e-3, 9.64e-3, 7.92e-4, 9.19e-3}, {20, 1.43e-3, 3.68e-3, 8.41e-4, 3.04e-3},
+                             {50, 3.14e-4, 1.22e-3, 1.80e-4, 8.28e-4},  {100, 1.80e-4, 5.68e-4, 9.95e-5, 3.91e-4},
+                             {200, 8.15e-5, 2.73e-4, 3.28e-5, 1.71e-4}, {500, 3.28e-5, 1.07e-4, 4.7e-6, 6.6e-5}};
+}  // namespace
+
+int cmd_work_precision(const std::string& json_path) {
+  const std::vector<double> ns = {10, 20, 50, 100, 200, 500};
+  nlohmann::json j;
+  j["provenance"] = provenance();
+  j["series"] = nlohmann::json::array();
+  for (const char* law : {"linear", "hertz"}) {
+    const WorkPrecisionSeries c = work_precision(law, ContactScheme::Consistent, 0.9, ns);
+    const WorkPrecisionSeries l = work_precision(law, ContactScheme::Lammps, 0.9, ns);
+    fmt::print("\n{} law, e = 0.9, binary head-on impact; reference: {}\n", law, c.reference);
+    fmt::print("{:>6} | {:>10} {:>6} {:>10} {:>6} {:>9} | {:>10} {:>10} {:>9} | {:>10} {:>10}\n", "t_c/dt", "consist. |de|",
+               "order", "|dt_c|/t_c", "order", "wall [s]", "lammps |de|", "|dt_c|/t_c", "wall [s]", "LAMMPS |de|", "|dt_c|/t_c");
+    for (std::size_t k = 0; k < ns.size(); ++k) {
+      const auto& a = c.points[k];
+      const auto& b = l.points[k];
+      const LammpsRow& r = kLammps[k];
+      // LAMMPS's table gives relative e errors; |de| = e * rel.
+      const double le = (std::string(law) == "linear" ? r.hooke_e * 0.9 : r.hertz_e * 0.928355);
+      const double lt = std::string(law) == "linear" ? r.hooke_tc : r.hertz_tc;
+      fmt::print("{:>6g} | {:>10.3e} {:>6.2f} {:>10.3e} {:>6.2f} {:>9.2e} | {:>10.3e} {:>10.3e} {:>9.2e} | {:>10.3e} {:>10.3e}\n",
+                 a.steps_per_contact, a.e_error, a.order_e, a.tc_error, a.order_tc, a.wall_seconds, b.e_error, b.tc_error,
+                 b.wall_seconds, le, lt);
+    }
+    for (const WorkPrecisionSeries* s : {&c, &l}) {
+      nlohmann::json js = {{"law", s->law}, {"scheme", s->scheme}, {"e_nominal", s->e_nominal}, {"e_reference", s->e_reference},
+                           {"tc_reference", s->tc_reference}, {"reference", s->reference}, {"points", nlohmann::json::array()}};
+      for (const auto& p : s->points)
+        js["points"].push_back({{"steps_per_contact", p.steps_per_contact}, {"e", p.e}, {"e_error", p.e_error},
+                                {"tc_error", p.tc_error}, {"wall_seconds", p.wall_seconds}, {"order_e", p.order_e},
+                                {"order_tc", p.order_tc}});
+      j["series"].push_back(js);
+    }
+  }
+  fmt::print("\nLAMMPS columns: Debian lmp 29 Sep 2021 on the same impact (lammps.md); its Hertz is pair granular "
+             "tsuji, whose exact e is 0.928355, not this core's LIGGGHTS Hertz: compare orders, not values.\n");
+  if (!json_path.empty()) write_file_atomically(json_path, j.dump(2) + "\n");
+  return 0;
 }
 
 }  // namespace demcheck

@@ -4,4 +4,6 @@
 
 namespace demcheck {
 int cmd_verify(const std::string& filter, const std::string& json_path, bool list_only);
+// The error-against-run-time table for both laws and both schemes, beside LAMMPS's figures.
+int cmd_work_precision(const std::string& json_path);
 }

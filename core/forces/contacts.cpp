@@ -16,6 +16,7 @@ class ContactLoop final : public ContactForces {
   ContactLoop(const Normal& n, const Tangential& t, double wall_y) : normal_(n), tang_(t), wall_y_(wall_y) {}
 
   void compute(System& sys, std::vector<SnapshotContact>* collect) override {
+    sys.deepest = System::Deepest{};
     const auto& pairs = sys.list.pairs();
     Vec3* hist = Tangential::kHasHistory ? sys.pair_history.data() : nullptr;
     for (std::size_t k = 0; k < pairs.size(); ++k) {
@@ -74,6 +75,8 @@ class ContactLoop final : public ContactForces {
     ContactState s;
     s.n = d / r;
     s.delta = rs - r;
+    const double depth = s.delta / std::min(p.radius[i], p.radius[j]);
+    if (depth > sys.deepest.ratio) sys.deepest = {depth, p.id[i], p.id[j]};
     s.dt = sys.dt;
     s.r_eff = p.radius[i] * p.radius[j] / rs;
     s.m_eff = (fi && fj) ? p.mass[i] * p.mass[j] / (p.mass[i] + p.mass[j]) : (fi ? p.mass[i] : p.mass[j]);
@@ -112,6 +115,8 @@ class ContactLoop final : public ContactForces {
         ContactState s;
         s.n = wall.normal;
         s.delta = p.radius[i] - h;
+        if (s.delta / p.radius[i] > sys.deepest.ratio)
+          sys.deepest = {s.delta / p.radius[i], p.id[i], -1 - static_cast<std::int64_t>(w)};
         s.dt = sys.dt;
         s.r_eff = p.radius[i];
         s.m_eff = p.mass[i];

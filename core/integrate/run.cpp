@@ -68,24 +68,18 @@ void check_stability(const System& s, double max_overlap_fraction, double vmax, 
           "runaway energy. Likely cause: dt too large (dt/t_c = {:.3g}) or an overlap deep enough to launch it.",
           s.step, p.id[i], p.v[i].norm(), vmax / 100.0, info.dt_over_tc()));
   }
-  for (const Pair& q : s.list.pairs()) {
-    const double rs = p.radius[q.first] + p.radius[q.second];
-    const double delta = rs - s.box.separation(p.x[q.first], p.x[q.second]).norm();
-    const double rmin = std::min(p.radius[q.first], p.radius[q.second]);
-    if (delta > max_overlap_fraction * rmin)
-      throw StabilityError(fmt::format(
-          "step {}: particles {} and {} overlap by {:.3g} of the smaller radius (limit {}). Likely cause: "
-          "contacts too soft for the load or impact speed (stiffness), or dt too large (dt/t_c = {:.3g}).",
-          s.step, p.id[q.first], p.id[q.second], delta / rmin, max_overlap_fraction, info.dt_over_tc()));
-  }
-  for (const PlaneWall& w : s.walls)
-    for (std::size_t i = 0; i < p.size(); ++i)
-      if (p.is_free(i) && p.radius[i] - w.distance(p.x[i]) > max_overlap_fraction * p.radius[i])
-        throw StabilityError(fmt::format(
-            "step {}: particle {} overlaps wall '{}' by {:.3g} of its radius (limit {}). Likely cause: too soft "
-            "a contact for the load, or dt too large (dt/t_c = {:.3g}).",
-            s.step, p.id[i], w.name, (p.radius[i] - w.distance(p.x[i])) / p.radius[i], max_overlap_fraction,
-            info.dt_over_tc()));
+  check_overlap(s, max_overlap_fraction, info);
+}
+
+void check_overlap(const System& s, double max_overlap_fraction, const TimestepInfo& info) {
+  const System::Deepest& d = s.deepest;
+  if (d.ratio <= max_overlap_fraction) return;
+  const std::string what = d.j >= 0 ? fmt::format("particles {} and {} overlap", d.i, d.j)
+                                    : fmt::format("particle {} overlaps wall '{}'", d.i, s.walls[-1 - d.j].name);
+  throw StabilityError(fmt::format(
+      "step {}: {} by {:.3g} of the smaller radius (limit {}). Likely cause: contacts too soft for the load or "
+      "impact speed (stiffness), or dt too large (dt/t_c = {:.3g}).",
+      s.step, what, d.ratio, max_overlap_fraction, info.dt_over_tc()));
 }
 
 RunResult run_scene(const Scene& sc, const RunOptions& opt) {
@@ -150,6 +144,7 @@ RunResult run_scene(const Scene& sc, const RunOptions& opt) {
     contacts.clear();
     vv.step(frame ? &contacts : nullptr);
     if (k % sc.check_every == 0 || frame) check_stability(s, sc.max_overlap_fraction, vmax, ti);
+    else check_overlap(s, sc.max_overlap_fraction, ti);  // O(1): the force pass tracked the deepest contact
     if (frame) emit();
     res.steps = k;
     if (g_signal.load() != 0) {

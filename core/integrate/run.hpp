@@ -43,5 +43,7 @@ RunResult run_scene(const Scene& scene, const RunOptions& options);
 // smaller radius and runaway speeds; throws StabilityError naming the particle and the cause.
 void check_stability(const System& sys, double max_overlap_fraction, double speed_limit,
                      const TimestepInfo& info);
+// The overlap part alone, from the deepest contact the last force pass recorded (every step).
+void check_overlap(const System& sys, double max_overlap_fraction, const TimestepInfo& info);
 
 }  // namespace demcheck

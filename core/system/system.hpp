@@ -61,6 +61,12 @@ struct System {
   std::vector<Vec3> pair_history;               // aligned with list.pairs()
   std::vector<std::vector<Vec3>> wall_history;  // [wall][particle]
 
+  // The deepest contact of the last force pass (delta / smaller radius), watched every step.
+  struct Deepest {
+    double ratio = 0;
+    std::int64_t i = -1, j = -1;  // particle ids; j < 0: wall -1 - j
+  } deepest;
+
   // Consistent scheme: the velocities the dashpots see this step, and the previous step's forces
   // and torques for the extrapolation (part of the state: a restart must restore them).
   std::vector<Vec3> v_force, omega_force;

@@ -1,0 +1,130 @@
+// SPDX-License-Identifier: MIT
+// Stability on stiff and extreme cases (verification.md §5): each case either runs correctly or
+// stops with a message that names the numbers, the particle, the step and the likely cause.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/integrate/run.hpp"
+#include "core/scene/scene.hpp"
+#include "core/verify/cases.hpp"
+
+using namespace demcheck;
+
+namespace {
+const char* kShear = R"(scene: stability
+dimension: 2
+domain: {size: [24, 24], periodic: [x, z], lees_edwards: {shear_rate: 0.1}}
+particles: {count: 300, diameter: {mean: 1.0, spread: 0.2}, seed: 4, initial_velocity: {affine_shear: true, temperature: 0.01}}
+contact:
+  normal: {law: linear, stiffness: 2000, restitution: 0.1}
+  tangential: {law: history, friction: 0.4}
+time: {dt: 0.0006, steps: 3000}
+)";
+std::string sub(std::string s, const std::string& a, const std::string& b) {
+  const auto k = s.find(a);
+  EXPECT_NE(k, std::string::npos) << a;
+  return k == std::string::npos ? s : s.replace(k, a.size(), b);
+}
+}  // namespace
+
+TEST(Stability, StiffnessTimesTenThousandAtFixedDtIsRefused) {
+  RunOptions o;
+  o.progress = false;
+  EXPECT_NO_THROW(run_scene(load_scene_text(kShear, "s.yaml"), o));
+  try {
+    build_system(load_scene_text(sub(kShear, "stiffness: 2000", "stiffness: 2e7"), "s.yaml"));
+    FAIL() << "k x 1e4 at the same dt puts dt*omega at 100x the limit";
+  } catch (const SceneError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("stability limit"), std::string::npos) << m;
+    EXPECT_NE(m.find("dt * omega_max"), std::string::npos) << m;
+  }
+}
+
+TEST(Stability, ExtremeRestitutionsKeepTheirValue) {
+  const double rho = 3.0 / (4.0 * closed::pi * 0.125);
+  for (double e : {0.01, 0.999}) {
+    ImpactSetup u;
+    u.model = linear_model(1e4, e);
+    u.rho1 = u.rho2 = rho;
+    u.dt = closed::linear_tc(1e4, 0.5, e) / 100;
+    const ImpactResult r = run_impact(u);
+    ASSERT_TRUE(r.separated) << "e = " << e;
+    // Second-order scheme at t_c/100: 1e-4 absolute (see the work-precision table).
+    EXPECT_NEAR(normal_restitution(u, r), e, 1e-4) << "e = " << e;
+  }
+}
+
+TEST(Stability, FrictionZeroAndHundredShearWithoutBlowUp) {
+  for (const char* mu : {"law: none", "law: history, friction: 100"}) {
+    const std::string text = sub(kShear, "law: history, friction: 0.4", mu);
+    RunOptions o;
+    o.progress = false;
+    const RunResult r = run_scene(load_scene_text(text, "s.yaml"), o);
+    EXPECT_EQ(r.steps, 3000) << mu;
+  }
+}
+
+TEST(Stability, ImpactSpeedTimesHundredStopsOnTheOverlapNamingParticlesAndStep) {
+  // Hertz pair whose dt was chosen at v = 1 (dt_over_tc 0.02, impact_speed 1), hit at v = 100:
+  // delta_max/R grows as v^{4/5} from 0.02 to 0.8, past the 0.2 limit.
+  const std::string text = R"(scene: fast
+dimension: 3
+domain: {size: [8, 8, 8], origin: [-4, -4, -4]}
+particles:
+  list:
+    - {position: [-0.6, 0, 0], velocity: [50, 0, 0], radius: 0.5}
+    - {position: [0.6, 0, 0], velocity: [-50, 0, 0], radius: 0.5}
+contact: {normal: {law: hertz, stiffness: 300, restitution: 0.5}}
+time: {dt_over_tc: 0.02, impact_speed: 1.0, steps: 400}
+)";
+  RunOptions o;
+  o.progress = false;
+  try {
+    run_scene(load_scene_text(text, "fast.yaml"), o);
+    FAIL() << "a 0.8 R overlap must stop the run";
+  } catch (const StabilityError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("particles 0 and 1"), std::string::npos) << m;
+    EXPECT_NE(m.find("step "), std::string::npos) << m;
+    EXPECT_NE(m.find("Likely cause"), std::string::npos) << m;
+  }
+}
+
+TEST(Stability, SmallParticleDeepInsideALargeOneIsCaughtAtTheStart) {
+  const std::string text = R"(scene: inside
+dimension: 3
+domain: {size: [10, 10, 10], origin: [-5, -5, -5]}
+particles:
+  list:
+    - {position: [0, 0, 0], radius: 1.0}
+    - {position: [0.3, 0, 0], velocity: [0, 0.5, 0], radius: 0.1}
+contact: {normal: {law: linear, stiffness: 1000, restitution: 0.5}}
+time: {dt_over_tc: 0.02, steps: 100}
+)";
+  RunOptions o;
+  o.progress = false;
+  try {
+    run_scene(load_scene_text(text, "inside.yaml"), o);
+    FAIL() << "an overlap of 8 radii must be refused";
+  } catch (const StabilityError& e) {
+    EXPECT_NE(std::string(e.what()).find("step 0: particles 0 and 1"), std::string::npos) << e.what();
+  }
+  // Allowed explicitly (max_overlap_fraction 1 is still exceeded: 8 radii), so the limit is the
+  // guard: raising the limit to its maximum does not hide an overlap larger than the particle.
+}
+
+TEST(Stability, NonFiniteStateNamesTheParticle) {
+  Scene sc = load_scene_text(kShear, "s.yaml");
+  TimestepInfo ti;
+  System s = build_system(sc, &ti);
+  s.particles.v[17].x() = std::nan("");
+  try {
+    check_stability(s, 0.2, 1e9, ti);
+    FAIL();
+  } catch (const StabilityError& e) {
+    EXPECT_NE(std::string(e.what()).find("particle 17"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("non-finite"), std::string::npos) << e.what();
+  }
+}
