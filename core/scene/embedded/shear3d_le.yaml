@@ -3,7 +3,7 @@ scene: shear-3d-lees-edwards
 units: {length: d, density: rho_p, stress: k_n/d}
 dimension: 3
 domain:
-  size: [20, 20, 20]
+  size: [18, 18, 18]
   periodic: [x, y, z]
   lees_edwards: {shear_rate: 0.1}
 particles:
@@ -11,6 +11,7 @@ particles:
   count: 4000
   diameter: {mean: 1.0, spread: 0.1}
   seed: 3
+  packing: {method: lattice}
   initial_velocity: {affine_shear: true, temperature: 0.01}
 contact:
   normal: {law: linear, stiffness: 200000, restitution: 0.9}
