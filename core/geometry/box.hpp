@@ -34,7 +34,7 @@ struct Box {
     kz = 0;
     if (periodic[2]) {
       const double k = std::nearbyint(d.z() / length.z());
-      if (k != 0.0) {
+      if (k != 0.0 && std::isfinite(k)) {
         d.z() -= k * length.z();
         if (lees_edwards) d.x() -= k * le_offset;
         kz = static_cast<int>(k);
@@ -54,7 +54,7 @@ struct Box {
   void wrap(Vec3& x, Vec3& v) const {
     if (periodic[2]) {
       const double k = std::floor((x.z() - lo.z()) / length.z());
-      if (k != 0.0) {
+      if (k != 0.0 && std::isfinite(k)) {
         x.z() -= k * length.z();
         if (lees_edwards) {
           x.x() -= k * le_offset;
@@ -67,9 +67,11 @@ struct Box {
       const double k = std::floor((x[a] - lo[a]) / length[a]);
       if (k != 0.0) x[a] -= k * length[a];
     }
-    // floor can leave x == hi after rounding; keep it strictly inside [lo, hi)
+    // Rounding can leave x == hi (e.g. z = lo - tiny wrapped up by Lz): keep it strictly inside
+    // [lo, hi) without moving it to the other side, which under Lees-Edwards would need the
+    // shift undone.
     for (int a = 0; a < 3; ++a)
-      if (periodic[a] && x[a] >= lo[a] + length[a]) x[a] = lo[a];
+      if (periodic[a] && x[a] >= lo[a] + length[a]) x[a] = std::nextafter(lo[a] + length[a], lo[a]);
   }
 
   double volume() const { return length.x() * length.y() * length.z(); }

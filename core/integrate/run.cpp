@@ -150,7 +150,7 @@ RunResult run_scene(const Scene& sc, const RunOptions& opt) {
     if (g_signal.load() != 0) {
       if (want_frames && !frame) {
         contacts.clear();
-        emit();  // finish the current sample so nothing computed is lost
+        emit();  // finish the current sample so nothing computed is lost (this frame has no contact list)
       }
       res.interrupted = true;
       break;

@@ -34,9 +34,9 @@ void VelocityVerlet::setup(std::vector<SnapshotContact>* collect) {
   Particles& p = s.particles;
   if (s.model.tangential == ContactModel::Tangential::History)
     s.wall_history.assign(s.walls.size(), std::vector<Vec3>(p.size(), Vec3::Zero()));
-  s.v_force = p.v;
-  s.omega_force = p.omega;
   refresh_neighbors(true);
+  s.v_force = p.v;  // after the wrap, which may shift v_x under Lees-Edwards
+  s.omega_force = p.omega;
   const double dt = s.dt;
   s.dt = 0;  // no history increment in the set-up force call
   compute_forces(collect);
@@ -64,6 +64,9 @@ void VelocityVerlet::step(std::vector<SnapshotContact>* collect) {
   s.box.advance(dt);
   s.list.advance_offset(s.box.le_velocity() * dt);
 
+  // After the rebuild: wrapping under Lees-Edwards shifts v_x of a particle that crosses z, and
+  // the dashpot velocities must see the shifted value (the image index kz changes with it).
+  refresh_neighbors(false);
   if (s.scheme == ContactScheme::Consistent) {
     // v(n+1) ~ v(n+1/2) + dt/2 (2 F(n) - F(n-1)) / m: the forces of the previous step are still in f.
     // Second-order extrapolation of the force to the end of the step: F(n+1/2..n+1) ~ 2F(n) - F(n-1).
@@ -74,7 +77,6 @@ void VelocityVerlet::step(std::vector<SnapshotContact>* collect) {
     s.f_prev = p.f;
     s.t_prev = p.torque;
   }
-  refresh_neighbors(false);
   compute_forces(collect);
 
   for (std::size_t i = 0; i < n; ++i) {

@@ -34,8 +34,12 @@ void CellList::build(const Box& box, const std::vector<Vec3>& x, double cutoff, 
   for (std::size_t i = 0; i < np; ++i) {
     int idx[3];
     for (int a = 0; a < 3; ++a) {
-      int k = static_cast<int>(std::floor((x[i][a] - box.lo[a]) / w[a]));
-      idx[a] = std::clamp(k, 0, n_[a] - 1);  // wrapped periodic axes are in range; open axes clamp
+      // Wrapped periodic axes are in range; open axes (and non-finite values) clamp, in double,
+      // before the conversion to int.
+      double k = std::floor((x[i][a] - box.lo[a]) / w[a]);
+      if (!(k >= 0.0)) k = 0.0;
+      if (k > n_[a] - 1) k = n_[a] - 1;
+      idx[a] = static_cast<int>(k);
     }
     const int c = (idx[2] * n_[1] + idx[1]) * n_[0] + idx[0];
     cell_of_particle_[i] = c;

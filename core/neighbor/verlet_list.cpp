@@ -70,6 +70,10 @@ bool VerletList::needs_rebuild(const Box& /*box*/, const std::vector<Vec3>& x) c
   if (x.size() != x_at_build_.size()) return true;
   double max2 = 0;
   for (std::size_t i = 0; i < x.size(); ++i) max2 = std::max(max2, (x[i] - x_at_build_[i]).squaredNorm());
+  // max(a, NaN) keeps a: a non-finite position would be skipped, so look for it explicitly.
+  if (!std::isfinite(max2)) return true;
+  for (const Vec3& xi : x)
+    if (!xi.allFinite()) return true;
   return 2.0 * std::sqrt(max2) + std::fabs(le_shift_) > skin_;
 }
 

@@ -67,7 +67,10 @@ ContactModel make_contact_model(const NormalSpec& n, const TangentialSpec& t, do
     const double y = n.youngs_modulus > 0 ? n.youngs_modulus : m.hertz.y_eff * 2.0 * (1.0 - nu * nu);
     const double g_eff = y / (4.0 * (2.0 - nu) * (1.0 + nu));  // G* of two identical particles
     h.kt0 = 8.0 * g_eff;                                        // k_t = 8 G* sqrt(R* delta)
+    // LIGGGHTS: gamma_t = -2 sqrt(5/6) beta sqrt(S_t m) with S_t = k_t (scaled by damping_ratio);
+    // with LAMMPS gamman the tangential dashpot follows the same mass-proportional form.
     h.c_sqrt = t.damping == "ratio" ? t.damping_ratio * 2.0 * std::sqrt(5.0 / 6.0) * zeta : 0.0;
+    h.c_mass = t.damping == "ratio" ? t.damping_ratio * m.hertz.c_mass : 0.0;
   }
   if (t.damping == "lammps_gammat") h.c_mass = t.gammat;
   return m;
@@ -137,6 +140,9 @@ void add_particles(const Scene& sc, System& s) {
     req.hi = (*g.region)[1];
   }
   req.radii = draw_radii(g, g.count, rng);
+  if (g.method == "lattice")  // large-first helps sequential addition only; a lattice must not grade sizes
+    for (std::size_t k = req.radii.size(); k > 1; --k)
+      std::swap(req.radii[k - 1], req.radii[static_cast<std::size_t>(rng.uniform() * static_cast<double>(k))]);
   std::vector<Vec3> xs;
   try {
     xs = place_particles(s.box, req, rng, obstacles, obstacle_r);
@@ -176,11 +182,13 @@ TimestepInfo timestep_info(const Scene& sc, const System& s) {
     }
   if (m_min == 0) return info;
   const double m_eff = 0.5 * m_min;
+  double kt = 0;
   if (s.model.normal == ContactModel::Normal::Linear) {
     const NormalLinear& L = s.model.linear;
     const double zeta = std::min(0.999, L.c_sqrt / 2.0 + L.c_mass * m_eff / (2.0 * std::sqrt(m_eff * L.kn)));
     info.t_contact = linear_contact_time(L.kn, m_eff, zeta);
     info.omega_max = std::sqrt(L.kn / m_eff);
+    kt = s.model.history.kt0;
   } else {
     double v = sc.impact_speed;
     if (v <= 0) {
@@ -192,9 +200,16 @@ TimestepInfo timestep_info(const Scene& sc, const System& s) {
     info.t_contact = hertz_contact_time(y, r_eff, m_eff, v);
     const double dmax = hertz_max_overlap(y, r_eff, m_eff, v);
     info.omega_max = std::sqrt(s.model.hertz.stiffness(r_eff, dmax) / m_eff);
+    kt = s.model.history.kt0 * std::sqrt(r_eff * dmax);
     const double nu = sc.normal.poisson_ratio;
     const double youngs = sc.normal.youngs_modulus > 0 ? sc.normal.youngs_modulus : y * 2.0 * (1.0 - nu * nu);
     info.t_rayleigh = rayleigh_time(r_min, sc.particles.density, youngs, nu);
+  }
+  if (s.model.tangential == ContactModel::Tangential::History) {
+    // The tangential spring drives translation and rotation of both particles:
+    // omega_t^2 = k_t (1/m_i + 1/m_j + R_i^2/I_i + R_j^2/I_j); R^2/I = 1/(c m), c = 2/5 or 1/2.
+    const double c = sc.particles.shape == Shape::Disk ? 0.5 : 0.4;
+    info.omega_max = std::max(info.omega_max, std::sqrt(kt * 2.0 * (1.0 + 1.0 / c) / m_min));
   }
   return info;
 }

@@ -88,7 +88,7 @@ struct Scene {
   std::string scheme = "consistent";    // consistent | lammps (see ContactScheme)
   double impact_speed = 0;           // Hertz: speed for t_c (default: from the initial velocities)
   // neighbour search
-  double skin = 0;                   // default 0.1 * mean diameter
+  double skin = 0;                   // default 0.2 * mean diameter
   std::string neighbor_mode = "verlet";
   // output
   std::string output_file;           // empty: no output

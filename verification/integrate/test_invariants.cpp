@@ -156,3 +156,30 @@ TEST(Invariants, RerunsAreBitIdentical) {
     ASSERT_EQ(a.particles.omega[i], b.particles.omega[i]);
   }
 }
+
+// Under Lees-Edwards a particle that crosses z is remapped (v_x -= gdot Lz) when the list is
+// rebuilt; the velocities the dashpots see must be taken after that remap, or every contact of a
+// crossing particle sees a relative velocity off by gdot Lz for one step. Check at every step that
+// the dashpot velocity stays within a force kick of the particle's velocity (a missed remap is off
+// by gdot Lz = 20 here).
+TEST(Invariants, DashpotVelocitiesFollowTheLeesEdwardsRemap) {
+  const std::string text = R"(scene: remap
+dimension: 2
+domain: {size: [20, 20], periodic: [x, z], lees_edwards: {shear_rate: 1.0}}
+particles: {count: 150, diameter: {mean: 1.0, spread: 0.2}, seed: 3, initial_velocity: {affine_shear: true, temperature: 0.1}}
+contact: {normal: {law: linear, stiffness: 2000, restitution: 0.5}}
+time: {dt_over_tc: 0.02, steps: 1}
+)";
+  System s = build_system(load_scene_text(text, "remap"));
+  VelocityVerlet vv(s);
+  vv.setup();
+  const long builds0 = s.list.builds();
+  double worst = 0;
+  for (int k = 0; k < 2000; ++k) {
+    vv.step();
+    for (std::size_t i = 0; i < s.particles.size(); ++i)
+      worst = std::max(worst, (s.v_force[i] - s.particles.v[i]).norm());
+  }
+  EXPECT_GT(s.list.builds(), builds0 + 5) << "no rebuilds: no remap was exercised";
+  EXPECT_LT(worst, 2.0) << "a dashpot velocity missed the Lees-Edwards remap";
+}
