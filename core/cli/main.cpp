@@ -117,9 +117,13 @@ int main(int argc, char** argv) {
       fmt::print(stderr, "demcheck: no embedded scene '{}'\n", show_name);
       return 2;
     }
-    // No subcommand: the main job on the embedded default.
-    fmt::print("demcheck: running the embedded default scene (demcheck --help lists the commands)\n");
-    return cmd_run("embedded:default", "", true);
+    // No subcommand: the main job -- the embedded default scene, then the analytic suite.
+    fmt::print("demcheck: the main job: the embedded default scene, then the analytic contact suite "
+               "(demcheck --help lists the commands)\n\n");
+    const int run_rc = cmd_run("embedded:default", "", true);
+    fmt::print("\nanalytic contact suite (also: demcheck verify), results in verify.json:\n");
+    const int verify_rc = cmd_verify("", "verify.json", false);
+    return run_rc != 0 ? run_rc : verify_rc;
   } catch (const InputError& e) {
     fmt::print(stderr, "demcheck: {}\n", e.what());
     return 2;
