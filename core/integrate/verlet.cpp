@@ -69,13 +69,14 @@ void VelocityVerlet::step(std::vector<SnapshotContact>* collect) {
   refresh_neighbors(false);
   if (s.scheme == ContactScheme::Consistent) {
     // v(n+1) ~ v(n+1/2) + dt/2 (2 F(n) - F(n-1)) / m: the forces of the previous step are still in f.
-    // Second-order extrapolation of the force to the end of the step: F(n+1/2..n+1) ~ 2F(n) - F(n-1).
     for (std::size_t i = 0; i < n; ++i) {
       s.v_force[i] = p.v[i] + h * p.inv_mass[i] * (2.0 * p.f[i] - s.f_prev[i]);
       s.omega_force[i] = p.omega[i] + h * p.inv_inertia[i] * (2.0 * p.torque[i] - s.t_prev[i]);
     }
-    s.f_prev = p.f;
-    s.t_prev = p.torque;
+    // F(n) becomes F(n-1); compute_forces zeroes f and torque before filling them, so a swap
+    // replaces two copies.
+    s.f_prev.swap(p.f);
+    s.t_prev.swap(p.torque);
   }
   compute_forces(collect);
 

@@ -69,11 +69,11 @@ void VerletList::build(const Box& box, const std::vector<Vec3>& x, const std::ve
 bool VerletList::needs_rebuild(const Box& /*box*/, const std::vector<Vec3>& x) const {
   if (x.size() != x_at_build_.size()) return true;
   double max2 = 0;
-  for (std::size_t i = 0; i < x.size(); ++i) max2 = std::max(max2, (x[i] - x_at_build_[i]).squaredNorm());
-  // max(a, NaN) keeps a: a non-finite position would be skipped, so look for it explicitly.
-  if (!std::isfinite(max2)) return true;
-  for (const Vec3& xi : x)
-    if (!xi.allFinite()) return true;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    const double d2 = (x[i] - x_at_build_[i]).squaredNorm();
+    if (!std::isfinite(d2)) return true;  // max(a, NaN) would keep a and skip a broken particle
+    max2 = std::max(max2, d2);
+  }
   return 2.0 * std::sqrt(max2) + std::fabs(le_shift_) > skin_;
 }
 

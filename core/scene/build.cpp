@@ -28,6 +28,11 @@ double hertz_y_eff(const NormalSpec& n, double d) {
   return 3.0 * n.stiffness / (4.0 * std::sqrt(d / 4.0));
 }
 
+// The material Young's modulus: given, or back from Y* = Y / (2 (1 - nu^2)) when k_H was given.
+double hertz_youngs(const NormalSpec& n, double y_eff) {
+  return n.youngs_modulus > 0 ? n.youngs_modulus : y_eff * 2.0 * (1.0 - n.poisson_ratio * n.poisson_ratio);
+}
+
 }  // namespace
 
 ContactModel make_contact_model(const NormalSpec& n, const TangentialSpec& t, double mean_diameter) {
@@ -64,7 +69,7 @@ ContactModel make_contact_model(const NormalSpec& n, const TangentialSpec& t, do
     h.c_mass = t.damping == "ratio" ? t.damping_ratio * m.linear.c_mass : 0.0;
   } else {
     const double nu = n.poisson_ratio;
-    const double y = n.youngs_modulus > 0 ? n.youngs_modulus : m.hertz.y_eff * 2.0 * (1.0 - nu * nu);
+    const double y = hertz_youngs(n, m.hertz.y_eff);
     const double g_eff = y / (4.0 * (2.0 - nu) * (1.0 + nu));  // G* of two identical particles
     h.kt0 = 8.0 * g_eff;                                        // k_t = 8 G* sqrt(R* delta)
     // LIGGGHTS: gamma_t = -2 sqrt(5/6) beta sqrt(S_t m) with S_t = k_t (scaled by damping_ratio);
@@ -201,9 +206,7 @@ TimestepInfo timestep_info(const Scene& sc, const System& s) {
     const double dmax = hertz_max_overlap(y, r_eff, m_eff, v);
     info.omega_max = std::sqrt(s.model.hertz.stiffness(r_eff, dmax) / m_eff);
     kt = s.model.history.kt0 * std::sqrt(r_eff * dmax);
-    const double nu = sc.normal.poisson_ratio;
-    const double youngs = sc.normal.youngs_modulus > 0 ? sc.normal.youngs_modulus : y * 2.0 * (1.0 - nu * nu);
-    info.t_rayleigh = rayleigh_time(r_min, sc.particles.density, youngs, nu);
+    info.t_rayleigh = rayleigh_time(r_min, sc.particles.density, hertz_youngs(sc.normal, y), sc.normal.poisson_ratio);
   }
   if (s.model.tangential == ContactModel::Tangential::History) {
     // The tangential spring drives translation and rotation of both particles:

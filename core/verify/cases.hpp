@@ -18,6 +18,8 @@ void add_gravity_cases(std::vector<AnalyticCase>& c);     // free fall, slide-to
 namespace closed {
 constexpr double pi = 3.14159265358979323846;
 // Damping ratio of the linear oscillator that returns e (solved here, not taken from the core).
+// Density that gives a sphere of radius 1/2 unit mass (the suite's unit spheres, m_eff = 1/2).
+constexpr double unit_mass_density = 3.0 / (4.0 * pi * 0.125);
 inline double zeta(double e) { return -std::log(e) / std::sqrt(pi * pi + std::log(e) * std::log(e)); }
 // Linear contact duration pi / (omega_0 sqrt(1 - zeta^2)).
 inline double linear_tc(double k, double m, double e) { return pi / (std::sqrt(k / m) * std::sqrt(1 - zeta(e) * zeta(e))); }

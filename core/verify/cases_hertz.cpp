@@ -68,7 +68,7 @@ void add_hertz_cases(std::vector<AnalyticCase>& c) {
   }});
   c.push_back({"hertz.restitution_vs_speed", "LIGGGHTS Hertz damping: e independent of impact speed over four decades", [] {
     std::vector<AnalyticCheck> out;
-    const double rho = 3.0 / (4.0 * closed::pi * 0.125);  // unit spheres, m = 1
+    const double rho = closed::unit_mass_density;
     for (double e : {0.1, 0.3, 0.5, 0.7, 0.9})
       for (double v : {0.01, 0.1, 1.0, 10.0}) {
         ImpactSetup u;
@@ -84,7 +84,7 @@ void add_hertz_cases(std::vector<AnalyticCase>& c) {
   }});
   c.push_back({"hertz.energy", "elastic Hertz (e = 1): energy conservation and its order of convergence", [] {
     std::vector<AnalyticCheck> out;
-    const double rho = 3.0 / (4.0 * closed::pi * 0.125);
+    const double rho = closed::unit_mass_density;
     double err[2] = {0, 0};
     const int n[2] = {25, 100};
     for (int k = 0; k < 2; ++k) {

@@ -63,7 +63,7 @@ ContactModel hertz_model(double youngs, double nu, double e, double mu) {
 
 void add_normal_cases(std::vector<AnalyticCase>& c) {
   // Two unit spheres (m = 1 each, m_eff = 1/2), k = 1e4: t_c = O(0.02).
-  const double rho = 3.0 / (4.0 * closed::pi * 0.125);  // m = 1 for R = 0.5
+  const double rho = closed::unit_mass_density;
   c.push_back({"linear.restitution", "binary head-on impact, e = 0.9, 0.5, 0.1 at dt = t_c/100, no clipping", [=] {
     std::vector<AnalyticCheck> out;
     for (double e : {0.9, 0.5, 0.1}) {

@@ -14,7 +14,7 @@ WorkPrecisionSeries work_precision(const std::string& law, ContactScheme scheme,
   out.law = law;
   out.scheme = scheme == ContactScheme::Consistent ? "consistent" : "lammps";
   out.e_nominal = e;
-  const double rho = 3.0 / (4.0 * closed::pi * 0.125);  // unit spheres, m = 1, m_eff = 1/2
+  const double rho = closed::unit_mass_density;
   ImpactSetup u;
   u.rho1 = u.rho2 = rho;
   u.scheme = scheme;

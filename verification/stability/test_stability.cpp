@@ -43,7 +43,7 @@ TEST(Stability, StiffnessTimesTenThousandAtFixedDtIsRefused) {
 }
 
 TEST(Stability, ExtremeRestitutionsKeepTheirValue) {
-  const double rho = 3.0 / (4.0 * closed::pi * 0.125);
+  const double rho = closed::unit_mass_density;
   for (double e : {0.01, 0.999}) {
     ImpactSetup u;
     u.model = linear_model(1e4, e);
@@ -111,8 +111,6 @@ time: {dt_over_tc: 0.02, steps: 100}
   } catch (const StabilityError& e) {
     EXPECT_NE(std::string(e.what()).find("step 0: particles 0 and 1"), std::string::npos) << e.what();
   }
-  // Allowed explicitly (max_overlap_fraction 1 is still exceeded: 8 radii), so the limit is the
-  // guard: raising the limit to its maximum does not hide an overlap larger than the particle.
 }
 
 TEST(Stability, NonFiniteStateNamesTheParticle) {
