@@ -5,7 +5,7 @@
 //   ITEM: TIMESTEP
 //   ITEM: NUMBER OF ATOMS
 //   ITEM: BOX BOUNDS pp ff pp       (pp periodic, ff fixed, per axis; bounds at %1.16e)
-//   ITEM: ATOMS id type radius x y z vx vy vz omegax omegay omegaz
+//   ITEM: ATOMS id type radius mass x y z vx vy vz omegax omegay omegaz
 //
 // type is 1 for free and 2 for fixed particles; numbers are printed with 17 significant digits
 // (%.17g), so they read back exactly. A Lees-Edwards box (le_offset != 0) is written as the LAMMPS
@@ -14,11 +14,11 @@
 // xlo_bound = xlo + min(0, xy, xz, xy + xz), xhi_bound = xhi + max(0, xy, xz, xy + xz),
 // ylo_bound = ylo + min(0, yz), yhi_bound = yhi + max(0, yz).
 #pragma once
-#include <cstdio>
 #include <string>
 #include <vector>
 
 #include "core/io/io_error.hpp"
+#include "core/io/lammps_text.hpp"
 #include "core/io/snapshot.hpp"
 
 namespace demcheck {
@@ -36,8 +36,7 @@ class LammpsDumpWriter {
   void close();                    // idempotent; throws IoError if the last write failed
 
  private:
-  std::string path_;
-  std::FILE* file_ = nullptr;
+  lammps_text::OutputFile out_;
 };
 
 // Reads every frame of a text dump. Columns are mapped by their header names, in any order:

@@ -12,15 +12,10 @@
 namespace demcheck {
 namespace {
 
+using testing_io::slurp;
+
 using testing_io::ScratchDir;
 using testing_io::ulps;
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 void expect_within_ulp(const std::vector<Vec3>& a, const std::vector<Vec3>& b, const char* what) {
   ASSERT_EQ(a.size(), b.size());
@@ -64,9 +59,9 @@ TEST(LammpsDump, WriterPrintsTheLammpsLayout) {
             "-1.0000000000000000e+00 1.0000000000000000e+00\n"
             "0.0000000000000000e+00 1.0000000000000000e+00\n"
             "-2.0000000000000000e+00 2.0000000000000000e+00\n"
-            "ITEM: ATOMS id type radius x y z vx vy vz omegax omegay omegaz\n"
-            "7 1 0.5 0.10000000000000001 0 -1.5 1 0 0 0 3 0\n"
-            "8 2 0.5 0.25 0 1 0 0 0 0 0 0\n");
+            "ITEM: ATOMS id type radius mass x y z vx vy vz omegax omegay omegaz\n"
+            "7 1 0.5 1 0.10000000000000001 0 -1.5 1 0 0 0 3 0\n"
+            "8 2 0.5 1 0.25 0 1 0 0 0 0 0 0\n");
 
   s.box.le_offset = -0.75;  // triclinic: xz tilt, x bounds widened on the low side
   LammpsDumpWriter(path).append(s);
@@ -105,7 +100,7 @@ TEST(LammpsDump, RoundTripWithinOneUlp) {
     expect_within_ulp(a.velocity, b.velocity, "velocity");
     expect_within_ulp(a.omega, b.omega, "omega");
     for (std::size_t q = 0; q < a.size(); ++q) EXPECT_LE(ulps(a.radius[q], b.radius[q]), 1u);
-    EXPECT_EQ(b.mass, std::vector<double>(a.size(), 0.0)) << "mass is not a dump column";
+    EXPECT_EQ(b.mass, a.mass) << "mass is a dump column (rmass in LAMMPS)";
     EXPECT_TRUE(b.contacts.empty());
     expect_box_close(a.box, b.box);
   }

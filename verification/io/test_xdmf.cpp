@@ -15,6 +15,8 @@
 namespace demcheck {
 namespace {
 
+using testing_io::slurp;
+
 using testing_io::ScratchDir;
 
 std::vector<Snapshot> write_h5(const std::string& path, std::size_t n, std::size_t frames) {
@@ -29,13 +31,6 @@ std::vector<Snapshot> write_h5(const std::string& path, std::size_t n, std::size
     w.append(seq.back());
   }
   return seq;
-}
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
 }
 
 std::size_t count(const std::string& text, const std::string& what) {
