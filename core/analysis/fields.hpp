@@ -1,0 +1,69 @@
+// SPDX-License-Identifier: MIT
+// Coarse-grained continuum fields on a grid, time-averaged over the snapshots that made them
+// (core/analysis/coarse_grain.hpp builds them). One value per grid cell, cells stored x fastest:
+// k = ix + nx * (iy + ny * iz). Axes that are not gridded are averaged over the whole box (a 1D
+// "layer" grid grids z only). Tensors are 3x3 in every dimension; in 2D (motion in x-z) the y row
+// and column are zero and D = 2.
+//
+// Conventions (see README "Analysis"): stress is compressive-positive (the paper's P); in 2D every
+// density is per unit volume of the slab whose thickness is the box's y edge, so that rho, P^c and
+// P^k have their 3D units.
+#pragma once
+#include <array>
+#include <cstddef>
+#include <vector>
+
+#include <Eigen/Dense>
+
+#include "core/geometry/vec.hpp"
+
+namespace demcheck {
+
+using Mat3 = Eigen::Matrix3d;
+
+struct GridSpec {
+  std::array<bool, 3> gridded = {false, false, true};  // which axes carry a grid (default: z layers)
+  Vec3 lo = Vec3::Zero();           // region of the gridded axes (non-gridded axes: the box)
+  Vec3 hi = Vec3::Ones();
+  std::array<int, 3> cells = {1, 1, 1};  // cells per axis (1 on non-gridded axes)
+  Vec3 width = Vec3::Ones();        // Gaussian standard deviation per gridded axis
+  double cutoff = 3.0;              // kernel truncated at cutoff * width and renormalised
+
+  std::size_t size() const { return std::size_t(cells[0]) * cells[1] * cells[2]; }
+  double spacing(int a) const { return (hi[a] - lo[a]) / cells[a]; }
+  std::size_t index(int ix, int iy, int iz) const {
+    return std::size_t(ix) + std::size_t(cells[0]) * (std::size_t(iy) + std::size_t(cells[1]) * iz);
+  }
+  // Centre of cell k (on a non-gridded axis: the middle of the region).
+  Vec3 center(std::size_t k) const {
+    const int ix = int(k % cells[0]), iy = int((k / cells[0]) % cells[1]), iz = int(k / (std::size_t(cells[0]) * cells[1]));
+    const int i[3] = {ix, iy, iz};
+    Vec3 c;
+    for (int a = 0; a < 3; ++a) c[a] = lo[a] + (i[a] + 0.5) * spacing(a);
+    return c;
+  }
+};
+
+struct Fields {
+  GridSpec grid;
+  int dimension = 3;                // D
+  double particle_density = 1.0;    // rho_p, material density of the grains
+  double diameter = 1.0;            // d, the mean grain diameter (unit of Pe, M, I, lambda)
+  std::size_t frames = 0;           // snapshots averaged
+
+  // Per cell (all vectors have grid.size() entries). A cell no grain's kernel reached has
+  // rho = 0 and NaN in every ratio (velocity, T, ...).
+  std::vector<double> rho;          // mass density
+  std::vector<double> phi;          // solid volume fraction; in 2D 2/3 of the area fraction
+  std::vector<Vec3> velocity;       // mass-weighted mean velocity V = p / rho
+  std::vector<Mat3> grad_v;         // grad_v(a, b) = d_a V_b (local linear fit, exact for affine)
+  std::vector<Mat3> strain_rate;    // eps_ab = d_a V_b + d_b V_a  (the paper's, without 1/2)
+  std::vector<double> gdot;         // sqrt(sum eps^d_ab eps^d_ab / 2)
+  std::vector<Mat3> contact_stress; // P^c (branch-vector line integral; includes wall contacts)
+  std::vector<Mat3> kinetic_stress; // P^k (Artoni-Richard: fluctuation about the mean field at the grain); 0 where rho = 0
+  std::vector<double> temperature;  // T = sum_a P^k_aa / (rho D)  (= the paper's rho_p phi D)
+  std::vector<Vec3> grad_T;         // finite differences of T along the gridded axes
+  std::vector<double> samples;      // effective number of grains in the kernel, (sum w)^2 / sum w^2
+};
+
+}  // namespace demcheck
