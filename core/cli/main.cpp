@@ -5,6 +5,7 @@
 
 #include <iostream>
 
+#include "core/cli/analyze.hpp"
 #include "core/cli/verify.hpp"
 #include "core/integrate/run.hpp"
 #include "core/io/io_error.hpp"
@@ -78,6 +79,9 @@ int main(int argc, char** argv) {
   bool verify_wp = false;
   verify->add_flag("--work-precision", verify_wp, "print the error-against-run-time table (t_c/dt = 10..500) instead");
 
+  AnalyzeCommand analyze_cmd;
+  auto* analyze = add_analyze_command(app, analyze_cmd);
+
   auto* scenes = app.add_subcommand("scenes", "list the embedded scenes");
   std::string show_name;
   auto* show = app.add_subcommand("show", "print an embedded scene's YAML");
@@ -96,6 +100,7 @@ int main(int argc, char** argv) {
     }
     if (*run) return cmd_run(scene_path, out, !no_progress);
     if (*verify) return verify_wp ? cmd_work_precision(verify_json) : cmd_verify(verify_filter, verify_json, verify_list);
+    if (*analyze) return cmd_analyze(analyze_cmd);
     if (*check) {
       Scene sc = load(check_path);
       TimestepInfo ti;
@@ -131,6 +136,9 @@ int main(int argc, char** argv) {
     fmt::print(stderr, "demcheck: {}\n", e.what());
     return 2;
   } catch (const IoError& e) {
+    fmt::print(stderr, "demcheck: {}\n", e.what());
+    return 2;
+  } catch (const std::invalid_argument& e) {
     fmt::print(stderr, "demcheck: {}\n", e.what());
     return 2;
   } catch (const StabilityError& e) {

@@ -334,4 +334,26 @@ std::string read_string_dataset(hid_t loc, const std::string& path) {
   return s.front();
 }
 
+void write_array(hid_t loc, const std::string& name, const std::vector<hsize_t>& dims, const double* data) {
+  Dataspace space(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr));
+  PropList dcpl = track_times_off(H5P_DATASET_CREATE);
+  Dataset d(H5Dcreate2(loc, name.c_str(), H5T_IEEE_F64LE, space.id(), H5P_DEFAULT, dcpl.id(), H5P_DEFAULT));
+  if (!d || H5Dwrite(d.id(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0)
+    fail(where(loc, name), "cannot write dataset");
+}
+
+std::vector<double> read_array(hid_t loc, const std::string& path, std::vector<hsize_t>* dims) {
+  Dataset d = open_dataset(loc, path);
+  Dataspace space(H5Dget_space(d.id()));
+  const int rank = space ? H5Sget_simple_extent_ndims(space.id()) : -1;
+  if (rank < 0) fail(where(loc, path), "cannot read the shape");
+  std::vector<hsize_t> shape(static_cast<std::size_t>(rank));
+  H5Sget_simple_extent_dims(space.id(), shape.data(), nullptr);
+  std::vector<double> out(static_cast<std::size_t>(H5Sget_simple_extent_npoints(space.id())));
+  if (!out.empty() && H5Dread(d.id(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()) < 0)
+    fail(where(loc, path), "cannot read dataset as float64");
+  if (dims) *dims = shape;
+  return out;
+}
+
 }  // namespace demcheck::h5

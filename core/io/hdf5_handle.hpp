@@ -107,4 +107,9 @@ std::vector<std::string> attribute_names(hid_t obj);
 void write_string_dataset(hid_t loc, const std::string& name, const std::string& text);
 std::string read_string_dataset(hid_t loc, const std::string& path);
 
+// A fixed-shape float64 dataset written whole (row-major `data`), and its reader (any numeric
+// stored type converts to double; `dims` receives the shape).
+void write_array(hid_t loc, const std::string& name, const std::vector<hsize_t>& dims, const double* data);
+std::vector<double> read_array(hid_t loc, const std::string& path, std::vector<hsize_t>* dims = nullptr);
+
 }  // namespace demcheck::h5

@@ -1,0 +1,280 @@
+// SPDX-License-Identifier: MIT
+#include "core/analysis/analyze.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <memory>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "core/io/h5md_reader.hpp"
+#include "core/io/io_error.hpp"
+#include "core/io/lammps_local.hpp"
+
+namespace demcheck {
+namespace {
+
+// One input's frames, read on demand (H5MD) or held (LAMMPS text dumps are read whole).
+class Source {
+ public:
+  virtual ~Source() = default;
+  virtual std::vector<double> times() const = 0;
+  virtual Snapshot read(std::size_t k) const = 0;
+  virtual nlohmann::json describe() const = 0;
+};
+
+class H5mdSource : public Source {
+ public:
+  explicit H5mdSource(const std::string& path) : path_(path), reader_(path) {}
+  std::vector<double> times() const override { return reader_.times(); }
+  Snapshot read(std::size_t k) const override { return reader_.read(k); }
+  nlohmann::json describe() const override {
+    nlohmann::json j = {{"path", path_}, {"format", "h5md"}, {"frames_in_file", reader_.frames()},
+                        {"has_contacts", reader_.has_contacts()}};
+    for (const auto& [k, v] : reader_.provenance()) j["provenance"][k] = v;
+    return j;
+  }
+
+ private:
+  std::string path_;
+  H5mdReader reader_;
+};
+
+class LammpsSource : public Source {
+ public:
+  LammpsSource(const std::string& atoms, const std::string& contacts)
+      : atoms_(atoms), contacts_(contacts), frames_(read_lammps(atoms, contacts)) {}
+  std::vector<double> times() const override {
+    std::vector<double> t;
+    for (const Snapshot& s : frames_) t.push_back(s.time);
+    return t;
+  }
+  Snapshot read(std::size_t k) const override { return frames_[k]; }
+  nlohmann::json describe() const override {
+    return {{"path", atoms_}, {"contacts", contacts_}, {"format", "lammps-dump"}, {"frames_in_file", frames_.size()},
+            {"has_contacts", !contacts_.empty()}};
+  }
+
+ private:
+  std::string atoms_, contacts_;
+  std::vector<Snapshot> frames_;
+};
+
+bool is_hdf5(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw IoError(path + ": cannot open");
+  char sig[8] = {};
+  in.read(sig, 8);
+  return in.gcount() == 8 && std::string(sig, 8) == std::string("\x89HDF\r\n\x1a\n", 8);
+}
+
+double per_axis(const std::vector<double>& v, int a, int axis_count, const char* what) {
+  if (v.size() == 1) return v[0];
+  if (v.size() == 3) return v[a];
+  if (v.size() == std::size_t(axis_count)) return v[a];
+  throw std::invalid_argument(fmt::format("{}: give one value or one per axis (3), not {}", what, v.size()));
+}
+
+GridSpec make_grid(const AnalyzeOptions& o, const Snapshot& first, double d) {
+  GridSpec g;
+  g.gridded = o.axes;
+  g.cutoff = o.cutoff;
+  if (first.dimension == 2 && g.gridded[1])
+    throw std::invalid_argument("the flow is 2D (x-z plane): y cannot be gridded (axes: z or xz)");
+  for (int a = 0; a < 3; ++a) {
+    g.lo[a] = o.lo.empty() ? first.box.lo[a] : per_axis(o.lo, a, 3, "--lo");
+    g.hi[a] = o.hi.empty() ? first.box.lo[a] + first.box.length[a] : per_axis(o.hi, a, 3, "--hi");
+    if (!g.gridded[a]) continue;
+    g.width[a] = o.width.empty() ? d : per_axis(o.width, a, 3, "--width");
+    const double h = o.spacing.empty() ? 0.5 * g.width[a] : per_axis(o.spacing, a, 3, "--spacing");
+    if (!(h > 0) || !(g.width[a] > 0)) throw std::invalid_argument("kernel width and cell spacing must be > 0");
+    if (!(g.hi[a] > g.lo[a])) throw std::invalid_argument(fmt::format("region: axis {} needs hi > lo", "xyz"[a]));
+    g.cells[a] = std::max(1, int(std::lround((g.hi[a] - g.lo[a]) / h)));
+  }
+  return g;
+}
+
+struct FrameRef {
+  std::size_t source, frame;
+  double time;
+};
+
+}  // namespace
+
+AnalyzeResult analyze(const AnalyzeOptions& opt) {
+  const auto t0 = std::chrono::steady_clock::now();
+  if (opt.inputs.empty()) throw std::invalid_argument("no input files");
+  AnalyzeResult res;
+  std::vector<std::unique_ptr<Source>> sources;
+  std::vector<FrameRef> refs;
+  for (const AnalyzeInput& in : opt.inputs) {
+    if (is_hdf5(in.path)) {
+      if (!in.contacts.empty()) throw std::invalid_argument(in.path + ": an H5MD file carries its own contacts");
+      sources.push_back(std::make_unique<H5mdSource>(in.path));
+    } else {
+      sources.push_back(std::make_unique<LammpsSource>(in.path, in.contacts));
+    }
+    const std::vector<double> t = sources.back()->times();
+    std::size_t selected = 0, used = 0;
+    for (std::size_t k = 0; k < t.size(); ++k) {
+      if (!(t[k] >= opt.t_from && t[k] <= opt.t_to)) continue;
+      if (selected++ % std::max<std::size_t>(1, opt.every) != 0) continue;
+      refs.push_back({sources.size() - 1, k, t[k]});
+      ++used;
+    }
+    nlohmann::json j = sources.back()->describe();
+    j["frames_used"] = used;
+    res.inputs.push_back(j);
+  }
+  if (refs.empty())
+    throw std::invalid_argument(fmt::format("no frame lies in the time window [{}, {}]", opt.t_from, opt.t_to));
+
+  Snapshot first = sources[refs[0].source]->read(refs[0].frame);
+  if (opt.dimension != 0) first.dimension = opt.dimension;
+  double dsum = 0;
+  std::size_t nfree = 0;
+  for (std::size_t i = 0; i < first.size(); ++i)
+    if (i >= first.fixed.size() || !first.fixed[i]) dsum += 2 * first.radius[i], ++nfree;
+  const double d = opt.diameter > 0 ? opt.diameter : nfree > 0 ? dsum / nfree : 0.0;
+  if (!(d > 0)) throw std::invalid_argument("the grains have no radius: give --diameter");
+
+  CoarseGrainOptions cgo;
+  cgo.grid = make_grid(opt, first, d);
+  cgo.particle_density = opt.particle_density;
+  cgo.diameter = opt.diameter;
+  cgo.include_fixed = opt.include_fixed;
+  const std::size_t nblocks = std::max<std::size_t>(1, std::min(opt.blocks, refs.size()));
+  std::vector<CoarseGrainer> blocks(nblocks, CoarseGrainer(cgo));
+
+  bool warned_mass = false, any_contacts = false;
+  for (std::size_t k = 0; k < refs.size(); ++k) {
+    Snapshot s = k == 0 ? first : sources[refs[k].source]->read(refs[k].frame);
+    if (opt.dimension != 0) s.dimension = opt.dimension;
+    if (std::isfinite(opt.le_shear_rate)) s.box.le_velocity = opt.le_shear_rate * s.box.length.z();
+    bool massless = true;
+    for (double m : s.mass) massless = massless && m == 0.0;
+    if (massless) {
+      // A dump without a mass column: sphere masses from the given (or unit) material density.
+      const double rho_p = opt.particle_density > 0 ? opt.particle_density : 1.0;
+      for (std::size_t i = 0; i < s.size(); ++i) s.mass[i] = rho_p * 4.0 / 3.0 * M_PI * std::pow(s.radius[i], 3);
+      if (!warned_mass)
+        res.warnings.push_back(fmt::format("the input has no masses: using rho_p = {} times the sphere volume", rho_p));
+      warned_mass = true;
+    }
+    any_contacts = any_contacts || !s.contacts.empty();
+    blocks[k * nblocks / refs.size()].add(s);
+    if (opt.progress) opt.progress(k + 1, refs.size());
+  }
+  if (!any_contacts)
+    res.warnings.push_back("no frame carries contacts: the contact stress is zero and mu undefined "
+                           "(H5MD: output.contacts; LAMMPS: give the dump local file)");
+
+  CoarseGrainer total(cgo);
+  for (const CoarseGrainer& b : blocks) total.merge(b);
+  res.fields = total.fields();
+  res.rheology = local_rheology(res.fields, opt.rheology);
+  for (const CoarseGrainer& b : blocks) res.blocks.push_back(local_rheology(b.fields(), opt.rheology));
+
+  // c_mu from the time-averaged fields (the paper averages before forming ratios). Its interval:
+  // bootstrap over time blocks, each resample the sum of the drawn blocks' kernel sums, so that a
+  // resample is averaged over as many frames as the estimate itself (refitting block-averaged
+  // fields instead would bias mu, a ratio of noisy stresses, upwards for short blocks).
+  res.fit = fit_c_mu(res.rheology);
+  res.fit.n_blocks = nblocks;
+  res.fit.n_resamples = opt.bootstrap.resamples;
+  res.fit.seed = opt.bootstrap.seed;
+  res.fit.ci_level = opt.bootstrap.level;
+  if (nblocks < 2) {
+    res.fit.ci_note = "fewer than 2 time blocks (frames or --blocks): no bootstrap interval";
+  } else {
+    std::mt19937_64 rng(opt.bootstrap.seed);
+    std::vector<double> c;
+    std::vector<double> count(nblocks);
+    for (std::size_t b = 0; b < opt.bootstrap.resamples; ++b) {
+      std::fill(count.begin(), count.end(), 0.0);
+      for (std::size_t k = 0; k < nblocks; ++k) count[bootstrap_index(rng, nblocks)] += 1.0;
+      CoarseGrainer sum(cgo);
+      for (std::size_t k = 0; k < nblocks; ++k)
+        if (count[k] > 0) sum.merge(blocks[k], count[k]);
+      const double ck = fit_c_mu(local_rheology(sum.fields(), opt.rheology)).c_mu;
+      if (std::isfinite(ck)) c.push_back(ck);
+    }
+    res.fit.n_resamples_used = c.size();
+    if (c.size() < 2) {
+      res.fit.ci_note = "fewer than 2 resamples held closed points";
+    } else {
+      res.fit.ci_lo = percentile(c, 0.5 * (1 - opt.bootstrap.level));
+      res.fit.ci_hi = percentile(c, 0.5 * (1 + opt.bootstrap.level));
+      double mean = 0;
+      for (double ck : c) mean += ck / double(c.size());
+      res.fit.bootstrap_bias = mean - res.fit.c_mu;
+      // mu is a ratio of noisy stresses: averaged over too few frames it is biased upwards, and the
+      // resamples (with repeated blocks, fewer distinct frames) more so. Say so when it shows.
+      if (std::fabs(res.fit.bootstrap_bias) > 0.25 * (res.fit.ci_hi - res.fit.ci_lo))
+        res.warnings.push_back(fmt::format(
+            "c_mu: the resamples are biased by {:+.3g} against the estimate (more than a quarter of the "
+            "interval): the average holds too few independent frames for a reliable interval",
+            res.fit.bootstrap_bias));
+    }
+  }
+  res.yield = yield_metrics(res.rheology, res.fit.c_mu, opt.yield);
+  res.collapse = collapse_metrics({res.rheology});
+  BinOptions bo;
+  const LocalRheology& lr = res.rheology;
+  res.mu_vs_pe = bin_by(lr.pe, lr.mu, lr.closed, bo);
+  res.mu_vs_i = bin_by(lr.inertial, lr.mu, lr.closed, bo);
+  res.mu_vs_i_nu = bin_by(lr.viscous, lr.mu, lr.closed, bo);
+  res.mu_vs_k = bin_by(lr.viscoinertial, lr.mu, lr.closed, bo);
+
+  res.frames = refs.size();
+  res.t_first = refs.front().time;
+  res.t_last = refs.back().time;
+  res.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return res;
+}
+
+nlohmann::json summary_json(const AnalyzeResult& r, const AnalyzeOptions& opt) {
+  nlohmann::json j = rheology_summary(r.fit, r.yield, r.collapse);
+  const Fields& f = r.fields;
+  const GridSpec& g = f.grid;
+  j["inputs"] = r.inputs;
+  j["frames"] = r.frames;
+  j["time_first"] = r.t_first;
+  j["time_last"] = r.t_last;
+  j["dimension"] = f.dimension;
+  j["diameter"] = f.diameter;
+  j["particle_density"] = f.particle_density;
+  std::string axes;
+  for (int a = 0; a < 3; ++a)
+    if (g.gridded[a]) axes += "xyz"[a];
+  j["grid"] = {{"axes", axes.empty() ? "none" : axes},
+               {"cells", {g.cells[0], g.cells[1], g.cells[2]}},
+               {"lo", {g.lo.x(), g.lo.y(), g.lo.z()}},
+               {"hi", {g.hi.x(), g.hi.y(), g.hi.z()}},
+               {"width", {g.width.x(), g.width.y(), g.width.z()}},
+               {"cutoff_widths", g.cutoff}};
+  j["fluid_viscosity"] = opt.rheology.fluid_viscosity;
+  j["closed_pe"] = opt.rheology.closed_pe;
+  j["closed_m"] = opt.rheology.closed_m;
+  j["n_cells"] = g.size();
+  j["n_valid"] = r.rheology.count_valid();
+  j["mu_vs_pe_bins"] = r.mu_vs_pe;
+  j["mu_vs_i_bins"] = r.mu_vs_i;
+  j["mu_vs_i_nu_bins"] = r.mu_vs_i_nu;
+  j["mu_vs_k_bins"] = r.mu_vs_k;
+  j["analysis_wall_seconds"] = r.wall_seconds;
+  // Error against run time: the run's own cost and step, where the producer recorded them.
+  for (const auto& in : r.inputs)
+    if (in.contains("provenance")) {
+      const auto& p = in["provenance"];
+      for (const char* k : {"dt", "dt_over_tc"})
+        if (p.contains(k)) j["run"][k] = std::stod(p[k].get<std::string>());
+      break;
+    }
+  j["warnings"] = r.warnings;
+  return j;
+}
+
+}  // namespace demcheck

@@ -1,0 +1,73 @@
+// SPDX-License-Identifier: MIT
+// `demcheck analyze`: trajectories (H5MD, or LAMMPS per-atom dumps with their per-contact dump
+// local) -> time-averaged coarse-grained fields -> local rheology -> c_mu with a bootstrap interval
+// over time blocks, yield metrics and collapse scatters. The summary's keys: docs/summary_keys.md.
+#pragma once
+#include <functional>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "core/analysis/coarse_grain.hpp"
+#include "core/analysis/fits.hpp"
+#include "core/analysis/rheology.hpp"
+
+namespace demcheck {
+
+struct AnalyzeInput {
+  std::string path;          // .h5 (H5MD, detected by the HDF5 signature) or a LAMMPS text dump
+  std::string contacts;      // LAMMPS: the dump local file with the contacts ("" = none)
+};
+
+struct AnalyzeOptions {
+  std::vector<AnalyzeInput> inputs;
+  int dimension = 0;                     // 0: the file's (H5MD), else 3; LAMMPS dumps do not say
+  std::array<bool, 3> axes = {false, false, true};  // gridded axes (default: layers along z)
+  std::vector<double> width;             // kernel sd per gridded axis (1 value: all); empty: d
+  std::vector<double> spacing;           // cell size per gridded axis; empty: width / 2
+  std::vector<double> lo, hi;            // region per axis (3 values); empty: the box
+  double cutoff = 3.0;                   // kernel cut-off in widths
+  double t_from = -std::numeric_limits<double>::infinity();  // frames with t_from <= t <= t_to
+  double t_to = std::numeric_limits<double>::infinity();
+  std::size_t every = 1;                 // every n-th of the selected frames
+  std::size_t blocks = 10;               // time blocks for the bootstrap (fewer if fewer frames)
+  // Lees-Edwards shear rate for inputs that do not carry the image velocity (a LAMMPS dump holds
+  // the tilt but not its rate): le_velocity = rate * Lz. NaN: as the file says.
+  double le_shear_rate = std::numeric_limits<double>::quiet_NaN();
+  double particle_density = 0.0;         // rho_p; 0: from the masses
+  double diameter = 0.0;                 // d; 0: mean grain diameter
+  bool include_fixed = true;
+  RheologyOptions rheology;
+  BootstrapOptions bootstrap;
+  YieldOptions yield;
+  std::function<void(std::size_t done, std::size_t total)> progress;  // per frame; may be empty
+};
+
+struct AnalyzeResult {
+  Fields fields;                         // averaged over every selected frame
+  LocalRheology rheology;                // of `fields`
+  std::vector<LocalRheology> blocks;     // one per time block
+  CmuFit fit;
+  YieldMetrics yield;
+  CollapseMetrics collapse;
+  std::vector<Bin> mu_vs_pe, mu_vs_i, mu_vs_i_nu, mu_vs_k;  // log bins of mu over the closed cells
+  std::size_t frames = 0;
+  double t_first = 0, t_last = 0;
+  double wall_seconds = 0;
+  nlohmann::json inputs;                 // per input: path, format, frames used, provenance
+  std::vector<std::string> warnings;     // e.g. "no contacts in the input: P^c = 0"
+};
+
+// Throws IoError for unreadable input and std::invalid_argument for options that do not fit it.
+AnalyzeResult analyze(const AnalyzeOptions& opt);
+
+// The summary.json object: inputs, grid, frames, timing, and the rheology summary.
+nlohmann::json summary_json(const AnalyzeResult& r, const AnalyzeOptions& opt);
+
+// Fields and per-cell rheology to HDF5: /grid, /fields/<name>, /rheology/<name>, each dataset
+// shaped [nz][ny][nx] (+ [3] vectors, + [3][3] tensors), with a "description" attribute.
+void write_fields_h5(const std::string& path, const Fields& f, const LocalRheology& r, const nlohmann::json& summary);
+
+}  // namespace demcheck

@@ -1,0 +1,107 @@
+// SPDX-License-Identifier: MIT
+// `demcheck analyze INPUT... -o DIR`: fields (HDF5) and summary.json of one or more trajectories.
+#include "core/cli/analyze.hpp"
+
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <stdexcept>
+
+#include "core/util/atomic_file.hpp"
+
+namespace demcheck {
+
+CLI::App* add_analyze_command(CLI::App& app, AnalyzeCommand& c) {
+  AnalyzeOptions& o = c.opt;
+  auto* a = app.add_subcommand("analyze", "coarse-grain trajectories into fields, mu, Pe, M, c_mu and yield metrics");
+  a->add_option("inputs", c.inputs, "H5MD files, or LAMMPS dump custom files (with --contacts)")->required();
+  a->add_option("-o,--output", c.output, "output folder for fields.h5 and summary.json")->capture_default_str();
+  a->add_option("--contacts", c.contacts,
+                "LAMMPS dump local file with the contacts, one per LAMMPS input, in the same order (see "
+                "docs/lammps_dumps.md)");
+  a->add_option("--axes", c.axes, "gridded axes: z (layers), x, xz, xyz, ... or none")->capture_default_str();
+  a->add_option("--width", o.width, "kernel standard deviation, one value or one per axis x y z (default: d)")
+      ->delimiter(',');
+  a->add_option("--spacing", o.spacing, "cell size, one value or one per axis (default: width / 2)")->delimiter(',');
+  a->add_option("--lo", o.lo, "region lower corner x,y,z (default: the box)")->delimiter(',')->expected(3);
+  a->add_option("--hi", o.hi, "region upper corner x,y,z (default: the box)")->delimiter(',')->expected(3);
+  a->add_option("--cutoff", o.cutoff, "kernel cut-off in widths")->capture_default_str()->check(CLI::PositiveNumber);
+  a->add_option("--from", o.t_from, "first time to average (skip the transient)");
+  a->add_option("--to", o.t_to, "last time to average");
+  a->add_option("--every", o.every, "use every n-th selected frame")->capture_default_str()->check(CLI::PositiveNumber);
+  a->add_option("--blocks", o.blocks, "time blocks for the bootstrap interval of c_mu")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  a->add_option("--resamples", o.bootstrap.resamples, "bootstrap resamples")->capture_default_str();
+  a->add_option("--seed", o.bootstrap.seed, "bootstrap seed")->capture_default_str();
+  a->add_option("--dimension", o.dimension, "2 or 3 (LAMMPS dumps do not say; H5MD files do)")
+      ->check(CLI::IsMember({2, 3}));
+  a->add_option("--le-shear-rate", o.le_shear_rate,
+                "Lees-Edwards shear rate of a LAMMPS input (its dump has the tilt, not the rate)");
+  a->add_option("--particle-density", o.particle_density, "rho_p (default: total mass / total sphere volume)");
+  a->add_option("--diameter", o.diameter, "d, the unit of Pe, M, I and lambda (default: mean diameter)");
+  a->add_flag("--exclude-fixed", c.exclude_fixed, "leave fixed (glued) grains out of rho, phi and P^k");
+  a->add_option("--fluid-viscosity", o.rheology.fluid_viscosity, "eta_f for I_nu, K and St (0: dry)")
+      ->capture_default_str();
+  a->add_option("--closed-pe", o.rheology.closed_pe, "closed point: Pe >= this ...")->capture_default_str();
+  a->add_option("--closed-m", o.rheology.closed_m, "... or M >= this")->capture_default_str();
+  a->add_option("--c-y", o.rheology.c_Y, "c_Y of P_xx/P_zz - c_Y")->capture_default_str();
+  a->add_flag("--no-progress", c.no_progress, "no progress line even on a terminal");
+  return a;
+}
+
+int cmd_analyze(AnalyzeCommand& c) {
+  AnalyzeOptions& o = c.opt;
+  o.axes = {false, false, false};
+  if (c.axes != "none")
+    for (char ch : c.axes) {
+      if (ch < 'x' || ch > 'z') throw std::invalid_argument("--axes: expected letters among x, y, z (or none), got '" + c.axes + "'");
+      o.axes[ch - 'x'] = true;
+    }
+  o.include_fixed = !c.exclude_fixed;
+  o.inputs.clear();
+  std::size_t next_contacts = 0;
+  for (const std::string& in : c.inputs) {
+    AnalyzeInput ai{in, ""};
+    std::FILE* f = std::fopen(in.c_str(), "rb");
+    char sig[4] = {};
+    const bool hdf = f && std::fread(sig, 1, 4, f) == 4 && sig[1] == 'H' && sig[2] == 'D' && sig[3] == 'F';
+    if (f) std::fclose(f);
+    if (!hdf && next_contacts < c.contacts.size()) ai.contacts = c.contacts[next_contacts++];
+    o.inputs.push_back(ai);
+  }
+  if (next_contacts < c.contacts.size())
+    throw std::invalid_argument(fmt::format("{} --contacts files for {} LAMMPS inputs", c.contacts.size(), next_contacts));
+  const bool tty = !c.no_progress && isatty(STDERR_FILENO);
+  if (tty)
+    o.progress = [](std::size_t done, std::size_t total) {
+      std::fprintf(stderr, "\ranalyze: frame %zu/%zu", done, total);
+      if (done == total) std::fprintf(stderr, "\r%40s\r", "");
+    };
+
+  const AnalyzeResult r = analyze(o);
+  const nlohmann::json summary = summary_json(r, o);
+  std::filesystem::create_directories(c.output);
+  write_fields_h5(c.output + "/fields.h5", r.fields, r.rheology, summary);
+  write_file_atomically(c.output + "/summary.json", summary.dump(2) + "\n");
+
+  const GridSpec& g = r.fields.grid;
+  fmt::print("{} frames (t = {:.6g} .. {:.6g}), {}D, d = {:.4g}, rho_p = {:.4g}; grid {}x{}x{} cells, width {:.3g}\n",
+             r.frames, r.t_first, r.t_last, r.fields.dimension, r.fields.diameter, r.fields.particle_density,
+             g.cells[0], g.cells[1], g.cells[2], g.width[g.gridded[2] ? 2 : 0]);
+  fmt::print("cells: {} valid (lambda < d), {} closed (Pe >= {} or M >= {})\n", r.rheology.count_valid(),
+             r.rheology.count_closed(), o.rheology.closed_pe, o.rheology.closed_m);
+  auto num = [](double x) { return std::isfinite(x) ? fmt::format("{:.4g}", x) : std::string("n/a"); };
+  fmt::print("c_mu = {} (95% bootstrap interval [{}, {}] over {} time blocks), scatter {} rms\n", num(r.fit.c_mu),
+             num(r.fit.ci_lo), num(r.fit.ci_hi), r.fit.n_blocks, num(r.fit.scatter_rms));
+  fmt::print("mu_s* = {}, leaves the law below Pe = {} / M = {}\n", num(r.yield.mu_s_star), num(r.yield.pe_leave),
+             num(r.yield.m_leave));
+  for (const std::string& w : r.warnings) fmt::print("warning: {}\n", w);
+  fmt::print("wrote {0}/fields.h5 and {0}/summary.json in {1:.3g} s\n", c.output, r.wall_seconds);
+  return 0;
+}
+
+}  // namespace demcheck
