@@ -258,6 +258,7 @@ nlohmann::json summary_json(const AnalyzeResult& r, const AnalyzeOptions& opt) {
   j["fluid_viscosity"] = opt.rheology.fluid_viscosity;
   j["closed_pe"] = opt.rheology.closed_pe;
   j["closed_m"] = opt.rheology.closed_m;
+  j["max_fixed_fraction"] = opt.rheology.max_fixed_fraction;
   j["n_cells"] = g.size();
   j["n_valid"] = r.rheology.count_valid();
   j["mu_vs_pe_bins"] = r.mu_vs_pe;

@@ -83,7 +83,7 @@ void CoarseGrainer::add(const Snapshot& s) {
     // thickness, which the y factor 1/Ly divides out again.
     const double d = 2.0 * s.radius[i];
     const double vol = s.dimension == 2 ? M_PI * d * d / 6.0 * s.box.length.y() : sphere_volume(s.radius[i]);
-    add_grain(x[i], v[i], s.mass[i], vol, s);
+    add_grain(x[i], v[i], s.mass[i], vol, fixed, s);
   }
 
   std::unordered_map<std::int64_t, std::size_t> index;
@@ -111,7 +111,8 @@ Images images(bool periodic, double x_min, double x_max, double lo, double hi, d
 }
 }  // namespace
 
-void CoarseGrainer::add_grain(const Vec3& x0, const Vec3& v0, double mass, double volume, const Snapshot& s) {
+void CoarseGrainer::add_grain(const Vec3& x0, const Vec3& v0, double mass, double volume, bool fixed,
+                              const Snapshot& s) {
   const GridSpec& g = opt_.grid;
   const bool le = s.box.le_offset != 0.0 || s.box.le_velocity != 0.0;
   std::vector<Hit> hits[3];
@@ -162,6 +163,7 @@ void CoarseGrainer::add_grain(const Vec3& x0, const Vec3& v0, double mass, doubl
           cell.Y.noalias() += w * c * v.transpose();
           cell.vv.noalias() += w * vv;
           cell.volume += volume * phi;
+          if (fixed) cell.fixed_mass += w;
         }
   }
 }
@@ -250,6 +252,7 @@ void CoarseGrainer::merge(const CoarseGrainer& o, double weight) {
     c.vv += weight * d.vv;
     c.pc += weight * d.pc;
     c.volume += weight * d.volume;
+    c.fixed_mass += weight * d.fixed_mass;
   }
   frames_ += weight * o.frames_;
   if (o.frames_ > 0) {

@@ -57,9 +57,10 @@ class CoarseGrainer {
     Mat3 vv = Mat3::Zero();                           // sum w v v^T
     Mat3 pc = Mat3::Zero();                           // contact stress sum
     double volume = 0.0;                              // sum of grain volumes times the kernel
+    double fixed_mass = 0.0;                          // sum w over fixed grains
   };
 
-  void add_grain(const Vec3& x, const Vec3& v, double mass, double volume, const Snapshot& s);
+  void add_grain(const Vec3& x, const Vec3& v, double mass, double volume, bool fixed, const Snapshot& s);
   void add_contact(const Vec3& xi, const Vec3& branch, const Vec3& force, const Snapshot& s);
 
   CoarseGrainOptions opt_;

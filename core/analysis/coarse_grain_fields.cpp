@@ -63,6 +63,7 @@ Fields CoarseGrainer::fields() const {
   f.temperature.assign(n, kNaN);
   f.grad_T.assign(n, Vec3::Constant(kNaN));
   f.samples.assign(n, 0.0);
+  f.fixed_fraction.assign(n, kNaN);
 
   const int D = f.dimension;
   const int dims2[2] = {0, 2}, dims3[3] = {0, 1, 2};
@@ -79,6 +80,7 @@ Fields CoarseGrainer::fields() const {
       continue;
     }
     f.samples[k] = m * m / c.Q(0, 0);
+    f.fixed_fraction[k] = c.fixed_mass / m;
     f.velocity[k] = c.Y.row(0).transpose() / m;
 
     // The unknowns of the mean-field fit: the value at the cell centre and the slope along every

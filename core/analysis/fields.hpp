@@ -64,6 +64,7 @@ struct Fields {
   std::vector<double> temperature;  // T = sum_a P^k_aa / (rho D)  (= the paper's rho_p phi D)
   std::vector<Vec3> grad_T;         // finite differences of T along the gridded axes
   std::vector<double> samples;      // effective number of grains in the kernel, (sum w)^2 / sum w^2
+  std::vector<double> fixed_fraction;  // share of rho from fixed (glued) grains: 1 inside a rough wall
 };
 
 }  // namespace demcheck

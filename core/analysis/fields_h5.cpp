@@ -87,6 +87,7 @@ void write_fields_h5(const std::string& path, const Fields& f, const LocalRheolo
     put(id, g, "temperature", f.temperature, "granular temperature T = tr P^k / (rho D)");
     put(id, g, "grad_T", f.grad_T, "gradient of T (finite differences along the gridded axes)");
     put(id, g, "samples", f.samples, "effective number of grain samples in the kernel (sum w)^2 / sum w^2");
+    put(id, g, "fixed_fraction", f.fixed_fraction, "share of rho from fixed (glued) grains");
   }
   {
     h5::Group rh = h5::create_group(file.id(), "rheology");

@@ -84,7 +84,8 @@ double mean_free_path(double phi, double diameter, int dimension) {
 // Dry (eta_f = 0): I_nu = 0 exactly, K = I, St = +inf [CHOICE].
 // valid = rho > 0, lambda(phi) < d, a compressive contact stress (every principal value > 0, i.e.
 // mu < 1 and P^c > 0 [CHOICE]: a cohesionless average with a tensile principal value holds too few
-// contacts to mean anything, and its mu > 1 would dominate a fit), and phi, mu, Pe, M, P^c, I,
+// contacts to mean anything, and its mu > 1 would dominate a fit), at most max_fixed_fraction of
+// its density from glued grains (inside a rough wall is not flow), and phi, mu, Pe, M, P^c, I,
 // I_nu, K all finite. St and the
 // supplementary ratios (P_xx/P_zz, fluidity, tau ratio, pressure ratio) do not enter `valid`;
 // consumers skip their non-finite values. closed = valid and (Pe >= closed_pe or M >= closed_m).
@@ -136,7 +137,8 @@ LocalRheology local_rheology(const Fields& f, const RheologyOptions& opt) {
 
     const bool ok = finite(f.phi[k]) && finite(r.mu[k]) && finite(r.pe[k]) && finite(r.m[k]) && finite(P) &&
                     finite(r.inertial[k]) && finite(r.viscous[k]) && finite(r.viscoinertial[k]) &&
-                    r.mean_free_path[k] < d && r.mu[k] < 1.0 && P > 0;
+                    r.mean_free_path[k] < d && r.mu[k] < 1.0 && P > 0 &&
+                    (f.fixed_fraction.empty() || f.fixed_fraction[k] <= opt.max_fixed_fraction);
     r.valid[k] = ok;
     r.closed[k] = ok && (r.pe[k] >= opt.closed_pe || r.m[k] >= opt.closed_m);
   }
@@ -151,7 +153,7 @@ LocalRheology concatenate(const std::vector<LocalRheology>& parts) {
     const RheologyOptions &a = out.options, &b = p.options;
     if (p.dimension != out.dimension || p.diameter != out.diameter || p.particle_density != out.particle_density ||
         a.fluid_viscosity != b.fluid_viscosity || a.closed_pe != b.closed_pe || a.closed_m != b.closed_m ||
-        a.c_Y != b.c_Y)
+        a.c_Y != b.c_Y || a.max_fixed_fraction != b.max_fixed_fraction)
       throw std::invalid_argument("concatenate: parts differ in dimension, d, rho_p or options");
     auto app = [](auto& dst, const auto& src) { dst.insert(dst.end(), src.begin(), src.end()); };
     app(out.phi, p.phi);

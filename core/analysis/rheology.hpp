@@ -17,6 +17,9 @@ struct RheologyOptions {
   double closed_pe = 0.49;     // closed symbol: Pe >= closed_pe or M >= closed_m   [PAPER]
   double closed_m = 0.7;
   double c_Y = 0.98;           // yield value of P_xx/P_zz (finite-size effect, Clark et al. 2018) [PAPER]
+  // A cell whose density is more than this share glued grains is inside a rough wall, not flow
+  // [CHOICE: the paper analyses the flow between its glued walls].
+  double max_fixed_fraction = 0.5;
 };
 
 // Per-cell local numbers. Cells with rho = 0 hold NaN everywhere and are never valid.

@@ -49,6 +49,9 @@ CLI::App* add_analyze_command(CLI::App& app, AnalyzeCommand& c) {
   a->add_option("--closed-pe", o.rheology.closed_pe, "closed point: Pe >= this ...")->capture_default_str();
   a->add_option("--closed-m", o.rheology.closed_m, "... or M >= this")->capture_default_str();
   a->add_option("--c-y", o.rheology.c_Y, "c_Y of P_xx/P_zz - c_Y")->capture_default_str();
+  a->add_option("--max-fixed-fraction", o.rheology.max_fixed_fraction,
+                "cells with more of their density from glued grains are wall, not flow")
+      ->capture_default_str();
   a->add_flag("--no-progress", c.no_progress, "no progress line even on a terminal");
   return a;
 }

@@ -228,3 +228,23 @@ TEST(CoarseGrain, LeesEdwardsImagesAreShiftedAndMoving) {
     }
   }
 }
+
+// fixed_fraction: 1 deep inside a band of fixed grains, 0 far from it (a kernel of width 0.5
+// reaches 1.5 d: the cells tested lie 2 d away from the band's edge).
+TEST(CoarseGrain, FixedFractionMarksTheWallBand) {
+  const Case c = kCases[7];  // 3D layers, bounded z
+  Snapshot s = make(c, 4);
+  for (std::size_t i = 0; i < s.size(); ++i) s.fixed[i] = s.position[i].z() < 3.0 ? 1 : 0;
+  CoarseGrainOptions o;
+  o.grid = grid_for(s, c, 0.5);
+  const Fields f = coarse_grain({s}, o);
+  for (std::size_t k = 0; k < f.rho.size(); ++k) {
+    const double z = o.grid.center(k).z();
+    if (z > 0.2 && z < 1.0) {
+      EXPECT_DOUBLE_EQ(f.fixed_fraction[k], 1.0) << z;
+    }
+    if (z > 5.0 && z < 8.5) {
+      EXPECT_DOUBLE_EQ(f.fixed_fraction[k], 0.0) << z;
+    }
+  }
+}

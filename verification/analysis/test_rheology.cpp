@@ -234,6 +234,19 @@ TEST(Rheology, TensileContactStressIsInvalid) {
   }
 }
 
+// A cell whose density is mostly glued grains is inside a rough wall: not valid (default 0.5).
+TEST(Rheology, CellsInsideAWallAreInvalid) {
+  Fields f = make_fields(2, 3);
+  f.fixed_fraction = {0.0, 0.5, 0.51};
+  const LocalRheology r = local_rheology(f);
+  EXPECT_TRUE(r.valid[0]);
+  EXPECT_TRUE(r.valid[1]);
+  EXPECT_FALSE(r.valid[2]);
+  RheologyOptions o;
+  o.max_fixed_fraction = 1.0;
+  EXPECT_TRUE(local_rheology(f, o).valid[2]);
+}
+
 TEST(Rheology, ConcatenateAppendsAndRejectsMismatch) {
   Fields f = make_fields(3, 2);
   f.gdot[1] = 0.2;
