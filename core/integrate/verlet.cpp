@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "core/integrate/verlet.hpp"
 
+#include "core/integrate/wall_drive.hpp"
+
 namespace demcheck {
 
 VelocityVerlet::VelocityVerlet(System& sys) : sys_(sys), contacts_(make_contact_forces(sys)) {}
@@ -34,6 +36,8 @@ void VelocityVerlet::setup(std::vector<SnapshotContact>* collect) {
   Particles& p = s.particles;
   if (s.model.tangential == ContactModel::Tangential::History)
     s.wall_history.assign(s.walls.size(), std::vector<Vec3>(p.size(), Vec3::Zero()));
+  apply_shear_drive(s);
+  sync_glued_velocities(s);
   refresh_neighbors(true);
   s.v_force = p.v;  // after the wrap, which may shift v_x under Lees-Edwards
   s.omega_force = p.omega;
@@ -50,6 +54,8 @@ void VelocityVerlet::step(std::vector<SnapshotContact>* collect) {
   Particles& p = s.particles;
   const double dt = s.dt, h = 0.5 * dt;
   const std::size_t n = p.size();
+  kick_walls(s, h);
+  apply_shear_drive(s);
   for (std::size_t i = 0; i < n; ++i) {
     if (p.is_free(i)) {
       p.v[i] += h * p.inv_mass[i] * p.f[i];
@@ -61,6 +67,7 @@ void VelocityVerlet::step(std::vector<SnapshotContact>* collect) {
     p.x[i] += dt * p.v[i];
   }
   for (PlaneWall& w : s.walls) w.point += dt * w.velocity;
+  advance_walls(s, dt);
   s.box.advance(dt);
   s.list.advance_offset(s.box.le_velocity() * dt);
 
@@ -85,6 +92,8 @@ void VelocityVerlet::step(std::vector<SnapshotContact>* collect) {
     p.v[i] += h * p.inv_mass[i] * p.f[i];
     p.omega[i] += h * p.inv_inertia[i] * p.torque[i];
   }
+  kick_walls(s, h);
+  sync_glued_velocities(s);
   ++s.step;
   s.time = s.time0 + static_cast<double>(s.step - s.step0) * dt;
 }

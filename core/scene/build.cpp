@@ -102,7 +102,17 @@ void add_particles(const Scene& sc, System& s) {
     if (w.type != "glued") continue;
     if (!ps.generate) throw SceneError("glued walls need generated particles (their size distribution)");
     const int group = static_cast<int>(s.groups.size());
-    s.groups.push_back({w.velocity, Vec3::Zero()});
+    RigidGroup rg;
+    rg.velocity = w.velocity;
+    rg.pressure = w.pressure;
+    rg.mass = w.mass;
+    rg.side = w.side == "bottom" ? -1 : +1;
+    rg.area = s.box.length.x() * s.box.length.y();  // 2D: Lx times the slab (sphere-equivalent stress)
+    s.groups.push_back(rg);
+    if (sc.drive_shear_rate > 0) {
+      s.drive.rate = sc.drive_shear_rate;
+      (w.side == "bottom" ? s.drive.bottom : s.drive.top) = group;
+    }
     PackingRequest req;
     req.dimension = sc.dimension;
     req.method = "random";
@@ -236,6 +246,19 @@ System build_system(const Scene& sc, TimestepInfo* out) {
   if (sc.particles.generate && static_cast<std::int64_t>(sc.particles.generate->count) > sc.max_particles)
     throw SceneError(fmt::format("{}: {} particles asked for, limit {}", sc.source, sc.particles.generate->count, sc.max_particles));
   add_particles(sc, s);
+  // Glued groups: centre-of-mass height (the drive's gap) and, unless given, the wall's mass.
+  {
+    std::vector<double> m(s.groups.size(), 0.0), mz(s.groups.size(), 0.0);
+    const Particles& p = s.particles;
+    for (std::size_t i = 0; i < p.size(); ++i)
+      if (!p.is_free(i)) m[p.group[i]] += p.mass[i], mz[p.group[i]] += p.mass[i] * p.x[i].z();
+    for (std::size_t g = 0; g < s.groups.size(); ++g) {
+      if (m[g] > 0) s.groups[g].z = mz[g] / m[g];
+      if (s.groups[g].pressure > 0 && s.groups[g].mass == 0) s.groups[g].mass = m[g];
+      if (s.groups[g].pressure > 0 && !(s.groups[g].mass > 0))
+        throw SceneError(sc.source + ": a pressure-controlled wall holds no grains: widen its thickness");
+    }
+  }
   s.model = make_contact_model(sc.normal, sc.tangential, d);
   for (const WallSpec& w : sc.walls)
     if (w.type == "plane") {

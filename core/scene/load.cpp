@@ -162,6 +162,11 @@ void load_walls(const MapReader& root, Scene& sc) {
       ws.side = w.choice("side", {"bottom", "top"});
       ws.thickness = w.positive_or<double>("thickness", 3.0);
       if (sc.periodic[2]) throw w.error("side", "glued walls bound z, which must not be periodic");
+      ws.pressure = w.positive_or<double>("pressure", 0.0);
+      ws.mass = w.positive_or<double>("mass", 0.0);
+      if (ws.mass > 0 && ws.pressure == 0) throw w.error("mass", "a wall mass only matters with 'pressure'");
+      if (ws.pressure > 0 && w.has("velocity") && ws.velocity.z() != 0)
+        throw w.error("velocity", "a pressure-controlled wall moves in z by itself; give no z velocity");
     }
     w.finish();
     sc.walls.push_back(ws);
@@ -214,6 +219,20 @@ Scene load_scene_text(const std::string& text, const std::string& name) {
       }
       f.finish();
     }
+  if (auto dr = root.optional_map("drive")) {
+    sc.drive_shear_rate = dr->positive<double>("mean_shear_rate");
+    dr->finish();
+    int bottom = 0, top = 0;
+    for (const WallSpec& w : sc.walls) {
+      if (w.type != "glued") continue;
+      (w.side == "bottom" ? bottom : top) += 1;
+      if (w.velocity.x() != 0)
+        throw dr->error("mean_shear_rate", "the drive sets the glued walls' x velocities (-/+ gdot H / 2); remove "
+                                           "the x velocity of wall '" + w.name + "'");
+    }
+    if (bottom != 1 || top != 1)
+      throw dr->error("mean_shear_rate", "a mean shear rate needs one glued wall on each side (bottom and top)");
+  }
   load_time(root.map("time"), sc);
   if (auto nb = root.optional_map("neighbor")) {
     sc.skin = nb->positive_or<double>("skin", 0.0);

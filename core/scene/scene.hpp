@@ -64,6 +64,8 @@ struct WallSpec {
   Vec3 normal = Vec3::UnitZ(), point = Vec3::Zero(), velocity = Vec3::Zero();
   std::string side = "bottom";       // glued: bottom | top (of the z range)
   double thickness = 3.0;            // glued: band thickness
+  double pressure = 0.0;             // glued: > 0 holds the wall at this confining stress (z free)
+  double mass = 0.0;                 // glued + pressure: inertia of the wall (0: its grains' mass)
 };
 
 struct Scene {
@@ -81,6 +83,7 @@ struct Scene {
   double lees_edwards_rate = 0;      // > 0: Lees-Edwards images with this shear rate
   std::vector<WallSpec> walls;
   std::optional<Vec3> gravity;
+  double drive_shear_rate = 0.0;     // drive.mean_shear_rate: > 0 moves the glued walls at -/+ gdot H/2
   // time
   double dt = 0, dt_over_tc = 0;     // one of them > 0
   double duration = 0;

@@ -45,6 +45,13 @@ struct System {
   Box box;
   Particles particles;
   std::vector<RigidGroup> groups;
+  // Constant mean shear rate between two glued walls (groups `bottom` and `top`): their x
+  // velocities are -/+ rate * H / 2 with H = z_top - z_bottom, re-set every step as H changes.
+  struct ShearDrive {
+    double rate = 0.0;
+    int bottom = -1, top = -1;
+    bool active() const { return bottom >= 0 && top >= 0; }
+  } drive;
   std::vector<PlaneWall> walls;
   ContactModel model;
   ContactScheme scheme = ContactScheme::Consistent;
