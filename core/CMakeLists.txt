@@ -7,7 +7,7 @@ file(GLOB_RECURSE DEMCHECK_CORE_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/forces/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/integrate/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/scene/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/io/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/analysis/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/util/*.cpp
-     ${CMAKE_CURRENT_SOURCE_DIR}/verify/*.cpp)
+     ${CMAKE_CURRENT_SOURCE_DIR}/verify/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/lammps/*.cpp)
 
 # Embedded default scenes: every core/scene/embedded/*.yaml is compiled into the binary.
 file(GLOB DEMCHECK_EMBEDDED_SCENES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/scene/embedded/*.yaml)
@@ -31,4 +31,5 @@ target_link_libraries(demcheck_core PUBLIC Eigen3::Eigen ${HDF5_C_LIBRARIES} yam
 file(GLOB DEMCHECK_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(demcheck ${DEMCHECK_CLI_SOURCES})
 target_link_libraries(demcheck PRIVATE demcheck_core CLI11::CLI11)
+target_compile_definitions(demcheck PRIVATE DEMCHECK_GOLDEN_DIR="${CMAKE_SOURCE_DIR}/golden")
 set_target_properties(demcheck PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -6,6 +6,7 @@
 #include <iostream>
 
 #include "core/cli/analyze.hpp"
+#include "core/cli/golden.hpp"
 #include "core/cli/verify.hpp"
 #include "core/integrate/run.hpp"
 #include "core/io/io_error.hpp"
@@ -81,6 +82,8 @@ int main(int argc, char** argv) {
 
   AnalyzeCommand analyze_cmd;
   auto* analyze = add_analyze_command(app, analyze_cmd);
+  GoldenCommand golden_cmd;
+  auto* golden = add_golden_command(app, golden_cmd);
 
   auto* scenes = app.add_subcommand("scenes", "list the embedded scenes");
   std::string show_name;
@@ -101,6 +104,7 @@ int main(int argc, char** argv) {
     if (*run) return cmd_run(scene_path, out, !no_progress);
     if (*verify) return verify_wp ? cmd_work_precision(verify_json) : cmd_verify(verify_filter, verify_json, verify_list);
     if (*analyze) return cmd_analyze(analyze_cmd);
+    if (*golden) return cmd_golden(golden_cmd);
     if (*check) {
       Scene sc = load(check_path);
       TimestepInfo ti;

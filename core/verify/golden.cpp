@@ -1,0 +1,222 @@
+// SPDX-License-Identifier: MIT
+#include "core/verify/golden.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+#include <yaml-cpp/yaml.h>
+
+#include "core/integrate/run.hpp"
+#include "core/io/io_error.hpp"
+#include "core/util/atomic_file.hpp"
+#include "core/util/provenance.hpp"
+#include "core/util/yaml_reader.hpp"
+
+namespace demcheck {
+namespace {
+
+// A tolerance never below these (absolute) floors, whatever the seed spread: the resolution at
+// which the numbers mean something for a CI-size run [CHOICE, documented in golden/README.md].
+double floor_of(const std::string& metric) {
+  if (metric == "c_mu") return 0.01;
+  if (metric == "phi_mean") return 0.003;
+  if (metric == "mu_mean") return 0.005;
+  return 0.0;
+}
+constexpr double kSigmas = 4.0;     // tolerance = 4 sigma of the seed-to-seed spread
+constexpr double kRelFloor = 0.01;  // and never below 1 % of the reference
+
+std::string now_iso() {
+  const std::time_t t = std::time(nullptr);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
+  return buf;
+}
+
+nlohmann::json read_json(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw IoError(path + ": cannot open (run `demcheck golden regen` first)");
+  try {
+    return nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception& e) {
+    throw IoError(path + ": not valid JSON: " + e.what());
+  }
+}
+
+}  // namespace
+
+bool GoldenCheck::pass() const {
+  for (const GoldenRow& r : rows)
+    if (!r.pass) return false;
+  return !rows.empty();
+}
+
+GoldenRegime load_golden(const std::string& dir) {
+  const std::string path = dir + "/golden.yaml";
+  const YamlDoc doc = YamlDoc::from_file(path);
+  const MapReader root = doc.root();
+  GoldenRegime g;
+  g.dir = dir;
+  g.name = root.required<std::string>("regime");
+  g.description = root.optional<std::string>("description", "");
+  const MapReader sizes = root.map("sizes");
+  for (const std::string& k : sizes.keys()) {
+    if (k != "ci" && k != "paper") throw sizes.error(k, "expected the sizes 'ci' and 'paper'");
+    const MapReader s = sizes.map(k);
+    GoldenSize gs;
+    gs.scene = s.required<std::string>("scene");
+    for (std::int64_t seed : s.list<std::int64_t>("seeds")) gs.seeds.push_back(std::uint64_t(seed));
+    if (gs.seeds.empty()) throw s.error("seeds", "expected at least one seed");
+    g.sizes[k] = gs;
+  }
+  if (!g.sizes.count("ci")) throw sizes.error_here("a 'ci' size is required");
+  if (auto a = root.optional_map("analysis")) {
+    AnalyzeOptions& o = g.analysis;
+    o.t_from = a->optional<double>("from", o.t_from);
+    o.t_to = a->optional<double>("to", o.t_to);
+    const std::string axes = a->optional<std::string>("axes", "z");
+    o.axes = {axes.find('x') != std::string::npos, axes.find('y') != std::string::npos,
+              axes.find('z') != std::string::npos};
+    if (a->has("width")) o.width = {a->positive<double>("width")};
+    if (a->has("spacing")) o.spacing = {a->positive<double>("spacing")};
+    o.blocks = std::size_t(a->positive_or<std::int64_t>("blocks", std::int64_t(o.blocks)));
+    o.bootstrap.resamples = std::size_t(a->positive_or<std::int64_t>("resamples", 200));
+  }
+  root.finish();
+  return g;
+}
+
+std::map<std::string, double> golden_metrics(const AnalyzeResult& r) {
+  const Fields& f = r.fields;
+  const LocalRheology& lr = r.rheology;
+  double phi = 0, mu = 0, pe = 0, in = 0, pzz = 0;
+  std::size_t n = 0;
+  for (std::size_t k = 0; k < lr.size(); ++k) {
+    if (!lr.valid[k]) continue;
+    ++n;
+    phi += lr.phi[k];
+    mu += lr.mu[k];
+    pe += lr.pe[k];
+    in += lr.inertial[k];
+    pzz += f.contact_stress[k](2, 2) + f.kinetic_stress[k](2, 2);
+  }
+  const double inv = n > 0 ? 1.0 / double(n) : std::nan("");
+  return {{"c_mu", r.fit.c_mu},        {"phi_mean", phi * inv}, {"mu_mean", mu * inv},
+          {"pe_mean", pe * inv},       {"i_mean", in * inv},    {"pzz_mean", pzz * inv},
+          {"n_valid", double(n)},      {"n_closed", double(lr.count_closed())}};
+}
+
+std::map<std::string, double> run_golden(const GoldenRegime& g, const std::string& size, std::uint64_t seed,
+                                         const std::string& work_dir, const std::function<void(const std::string&)>& log,
+                                         double* seconds) {
+  const auto it = g.sizes.find(size);
+  if (it == g.sizes.end()) throw std::invalid_argument(g.name + ": no size '" + size + "' in golden.yaml");
+  Scene sc = load_scene_file(g.dir + "/" + it->second.scene);
+  sc.particles.seed = seed;
+  std::filesystem::create_directories(work_dir);
+  const std::string out = fmt::format("{}/{}-{}-seed{}.h5", work_dir, g.name, size, seed);
+  sc.output_contacts = true;
+  sc.xdmf = false;
+  sc.lammps_dump.clear();
+  RunOptions ro;
+  ro.progress = false;
+  ro.output_file = out;
+  if (log) log(fmt::format("{} ({}): running {} with seed {}", g.name, size, it->second.scene, seed));
+  const auto t0 = std::chrono::steady_clock::now();
+  const RunResult rr = run_scene(sc, ro);
+  if (seconds) *seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (log) log(fmt::format("  {} steps of {} particles in {:.1f} s", rr.steps, rr.particles, rr.wall_seconds));
+  AnalyzeOptions o = g.analysis;
+  o.inputs = {{out, ""}};
+  return golden_metrics(analyze(o));
+}
+
+void regen_golden(const GoldenRegime& g, const std::string& size, const std::string& work_dir,
+                  const std::function<void(const std::string&)>& log) {
+  const GoldenSize& gs = g.sizes.at(size);
+  std::map<std::string, std::vector<double>> values;
+  double seconds = 0;
+  for (std::uint64_t seed : gs.seeds) {
+    double s = 0;
+    for (const auto& [k, v] : run_golden(g, size, seed, work_dir, log, &s)) values[k].push_back(v);
+    seconds += s;
+  }
+  const std::string ref_path = g.dir + "/reference.json";
+  nlohmann::json ref = std::filesystem::exists(ref_path) ? read_json(ref_path) : nlohmann::json::object();
+  nlohmann::json& r = ref[size];
+  r = nlohmann::json::object();
+  r["scene"] = gs.scene;
+  r["seeds"] = gs.seeds;
+  std::map<std::string, std::pair<double, double>> stats;
+  for (const auto& [k, v] : values) {
+    double mean = 0, var = 0;
+    for (double x : v) mean += x / double(v.size());
+    for (double x : v) var += (x - mean) * (x - mean) / double(std::max<std::size_t>(1, v.size() - 1));
+    stats[k] = {mean, std::sqrt(var)};
+    r["metrics"][k] = {{"mean", mean}, {"std", std::sqrt(var)}, {"values", v}};
+  }
+  const auto prov = provenance();
+  r["produced_by"] = {{"command", fmt::format("demcheck golden regen {} --size {}", g.name, size)},
+                      {"date", now_iso()},
+                      {"run_seconds", seconds},
+                      {"provenance", prov}};
+  write_file_atomically(ref_path, ref.dump(2) + "\n");
+  if (log) log("wrote " + ref_path);
+
+  const std::string tol_path = g.dir + "/tolerances.yaml";
+  if (std::filesystem::exists(tol_path)) return;  // hand-edited reasons are kept
+  YAML::Emitter e;
+  e << YAML::Comment(fmt::format("Tolerances of {} ({} size), written by `demcheck golden regen` on {}; edit the "
+                                 "reasons freely, regen keeps this file.",
+                                 g.name, size, now_iso()));
+  e << YAML::BeginMap;
+  for (const auto& [k, st] : stats) {
+    const double abs = std::max(kSigmas * st.second, floor_of(k));
+    e << YAML::Key << k << YAML::Value << YAML::BeginMap << YAML::Key << "abs" << YAML::Value << abs << YAML::Key
+      << "rel" << YAML::Value << kRelFloor << YAML::Key << "reason" << YAML::Value
+      << fmt::format("{} sigma of the spread over seeds {} (sigma = {:.3g}), at least {} absolute and {} of the "
+                     "reference: another seed, compiler or machine is another sample of the same statistics",
+                     kSigmas, fmt::join(gs.seeds, ", "), st.second, floor_of(k), kRelFloor)
+      << YAML::EndMap;
+  }
+  e << YAML::EndMap;
+  write_file_atomically(tol_path, std::string(e.c_str()) + "\n");
+  if (log) log("wrote " + tol_path);
+}
+
+GoldenCheck check_golden(const GoldenRegime& g, const std::string& size, const std::string& work_dir,
+                         const std::function<void(const std::string&)>& log) {
+  const nlohmann::json ref = read_json(g.dir + "/reference.json");
+  if (!ref.contains(size)) throw IoError(g.dir + "/reference.json: no '" + size + "' reference (regen it)");
+  const YamlDoc doc = YamlDoc::from_file(g.dir + "/tolerances.yaml");
+  const MapReader tol = doc.root();
+  GoldenCheck c;
+  c.regime = g.name;
+  c.size = size;
+  const std::map<std::string, double> m = run_golden(g, size, g.sizes.at(size).seeds.front(), work_dir, log, &c.run_seconds);
+  for (const auto& [k, entry] : ref[size]["metrics"].items()) {
+    if (!tol.has(k)) throw tol.error_here("no tolerance for metric '" + k + "'");
+    const MapReader t = tol.map(k);
+    GoldenTolerance gt{t.nonnegative_or<double>("abs", 0.0), t.nonnegative_or<double>("rel", 0.0),
+                       t.optional<std::string>("reason", "")};
+    GoldenRow row;
+    row.metric = k;
+    row.reference = entry["mean"].is_number() ? entry["mean"].get<double>() : std::nan("");
+    row.measured = m.count(k) ? m.at(k) : std::nan("");
+    row.tolerance = std::max(gt.abs, gt.rel * std::fabs(row.reference));
+    // Both undefined (e.g. no closed cell at all) agrees; one undefined does not.
+    row.pass = (std::isnan(row.reference) && std::isnan(row.measured)) ||
+               std::fabs(row.measured - row.reference) <= row.tolerance;
+    row.reason = gt.reason;
+    c.rows.push_back(row);
+  }
+  tol.finish();
+  return c;
+}
+
+}  // namespace demcheck

@@ -1,0 +1,68 @@
+// SPDX-License-Identifier: MIT
+// Golden datasets (golden/<regime>/): a regime's scenes, the analysis that reduces a run to a few
+// numbers, the reference values the core produced and the tolerance of each, with its reason.
+//
+//   golden.yaml      regime, description, sizes {ci, paper}: {scene, seeds}, analysis options
+//   reference.json   per size: per metric the mean, standard deviation and values over the seeds,
+//                    and who produced them (command, git revision, date, wall time)
+//   tolerances.yaml  per metric: abs (and/or rel) and the reason
+//
+// `regen` runs every seed of a size and writes reference.json (and tolerances.yaml when it does
+// not exist yet: k times the seed-to-seed standard deviation, never below a floor). `check` runs
+// the scene's own seed once and compares each metric with the reference mean.
+#pragma once
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "core/analysis/analyze.hpp"
+
+namespace demcheck {
+
+struct GoldenSize {
+  std::string scene;              // path relative to the regime folder
+  std::vector<std::uint64_t> seeds;
+};
+
+struct GoldenRegime {
+  std::string name, dir, description;
+  std::map<std::string, GoldenSize> sizes;  // "ci", "paper"
+  AnalyzeOptions analysis;                  // inputs are filled in per run
+};
+
+struct GoldenTolerance {
+  double abs = 0.0, rel = 0.0;    // pass when |measured - reference| <= max(abs, rel |reference|)
+  std::string reason;
+};
+
+struct GoldenRow {
+  std::string metric;
+  double reference = 0, measured = 0, tolerance = 0;
+  bool pass = false;
+  std::string reason;
+};
+
+struct GoldenCheck {
+  std::string regime, size;
+  std::vector<GoldenRow> rows;
+  double run_seconds = 0;
+  bool pass() const;
+};
+
+// Reads golden.yaml of the folder; InputError with file:line:col on bad content.
+GoldenRegime load_golden(const std::string& dir);
+// The numbers a run is reduced to (over the valid cells of the time-averaged fields).
+std::map<std::string, double> golden_metrics(const AnalyzeResult& r);
+// Runs one seed of a size (H5MD into work_dir) and reduces it; `log` gets progress lines.
+std::map<std::string, double> run_golden(const GoldenRegime& g, const std::string& size, std::uint64_t seed,
+                                         const std::string& work_dir, const std::function<void(const std::string&)>& log,
+                                         double* seconds = nullptr);
+// Every seed of the size; rewrites reference.json, writes tolerances.yaml if missing.
+void regen_golden(const GoldenRegime& g, const std::string& size, const std::string& work_dir,
+                  const std::function<void(const std::string&)>& log);
+// The size's first seed against reference.json within tolerances.yaml.
+GoldenCheck check_golden(const GoldenRegime& g, const std::string& size, const std::string& work_dir,
+                         const std::function<void(const std::string&)>& log);
+
+}  // namespace demcheck

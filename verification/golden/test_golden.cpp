@@ -1,0 +1,72 @@
+// SPDX-License-Identifier: MIT
+// Golden datasets: every regime under golden/ reruns at CI size within its tolerances, and the
+// mechanism catches a changed result (a tampered reference fails the metric it changed).
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
+#include "core/verify/golden.hpp"
+
+using namespace demcheck;
+namespace fs = std::filesystem;
+
+namespace {
+
+// A tiny regime (60 grains, 8 time units) in a scratch folder, so the mechanism test takes seconds.
+std::string tiny_regime() {
+  const fs::path dir = fs::path(::testing::TempDir()) / "golden_tiny";
+  fs::create_directories(dir);
+  std::ofstream(dir / "scene.yaml") << "scene: tiny\ndimension: 2\ndomain: {size: [12, 16], periodic: [x]}\n"
+                                       "particles: {shape: disk, count: 60, diameter: {mean: 1.0, spread: 0.2}, seed: 5}\n"
+                                       "contact:\n  normal: {law: linear, stiffness: 2000, restitution: 0.1}\n"
+                                       "  tangential: {law: history, friction: 0.4}\n"
+                                       "walls:\n  - {type: glued, side: bottom, thickness: 2.0}\n"
+                                       "  - {type: glued, side: top, thickness: 2.0, pressure: 1.0}\n"
+                                       "drive: {mean_shear_rate: 0.2}\n"
+                                       "time: {dt_over_tc: 0.02, duration: 8}\noutput: {every: 0.5}\n";
+  std::ofstream(dir / "golden.yaml") << "regime: tiny\nsizes:\n  ci: {scene: scene.yaml, seeds: [5, 6]}\n"
+                                        "analysis: {from: 3, axes: z, width: 1.0, blocks: 4, resamples: 20}\n";
+  fs::remove(dir / "tolerances.yaml");
+  fs::remove(dir / "reference.json");
+  return dir.string();
+}
+
+}  // namespace
+
+TEST(Golden, RegenThenCheckPassesAndATamperedReferenceFails) {
+  const std::string dir = tiny_regime(), work = ::testing::TempDir() + "/golden_tiny_work";
+  const GoldenRegime g = load_golden(dir);
+  regen_golden(g, "ci", work, nullptr);
+  ASSERT_TRUE(fs::exists(dir + "/tolerances.yaml"));
+  const GoldenCheck ok = check_golden(g, "ci", work, nullptr);
+  EXPECT_TRUE(ok.pass());
+  ASSERT_FALSE(ok.rows.empty());
+
+  // Shift the reference phi by five of its tolerances: the check must fail on phi_mean alone.
+  nlohmann::json ref = nlohmann::json::parse(std::ifstream(dir + "/reference.json"));
+  double tol = 0;
+  for (const GoldenRow& r : ok.rows)
+    if (r.metric == "phi_mean") tol = r.tolerance;
+  ASSERT_GT(tol, 0);
+  ref["ci"]["metrics"]["phi_mean"]["mean"] = ref["ci"]["metrics"]["phi_mean"]["mean"].get<double>() + 5 * tol;
+  std::ofstream(dir + "/reference.json") << ref.dump(2);
+  const GoldenCheck bad = check_golden(g, "ci", work, nullptr);
+  EXPECT_FALSE(bad.pass());
+  for (const GoldenRow& r : bad.rows) EXPECT_EQ(r.pass, r.metric != "phi_mean") << r.metric;
+}
+
+// The shipped regimes, through the command as CI runs it.
+TEST(Golden, ShippedRegimesPassAtCiSize) {
+  const std::string cmd = std::string(DEMCHECK_BINARY) + " golden check --root " + DEMCHECK_SOURCE_DIR +
+                          "/golden --work " + ::testing::TempDir() + "/golden_work > " + ::testing::TempDir() +
+                          "/golden_check.log 2>&1";
+  const int rc = std::system(cmd.c_str());
+  std::ifstream log(::testing::TempDir() + "/golden_check.log");
+  const std::string text((std::istreambuf_iterator<char>(log)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(WEXITSTATUS(rc), 0) << text;
+  EXPECT_NE(text.find("PASS"), std::string::npos) << text;
+}
