@@ -31,24 +31,47 @@ Scene load(const std::string& path_or_embedded) {
   return load_scene_file(path_or_embedded);
 }
 
-void print_result(const Scene& sc, const RunResult& r, const std::string& out) {
+void print_result(const Scene& sc, const RunResult& r, const std::string& out, const std::string& scene_path,
+                  const std::string& ckpt) {
   fmt::print("{} steps of {} particles in {:.3f} s: {:.4g} particle-steps/s, {} neighbour-list builds\n", r.steps,
              r.particles, r.wall_seconds, r.particle_steps_per_second, r.neighbor_builds);
   if (r.interrupted) {
     fmt::print("interrupted at step {}: the last frame was written and the files closed.\n", r.steps);
-    fmt::print("to continue, rerun the scene (checkpoint/restart is not available yet).\n");
+    if (!ckpt.empty())
+      fmt::print("to continue: demcheck run {} --resume {} -o NEW.h5 (the frames after step {} go to NEW.h5)\n",
+                 scene_path, ckpt, r.steps);
   }
   if (!out.empty()) fmt::print("wrote {} ({} frames){}\n", out, r.frames, sc.xdmf ? " and its .xmf sidecar" : "");
 }
 
-int cmd_run(const std::string& scene_path, const std::string& out, bool progress) {
+struct RunFlags {
+  std::string out, checkpoint, resume;
+  double checkpoint_every = 0;  // time units
+  bool no_progress = false;
+};
+
+int cmd_run(const std::string& scene_path, const RunFlags& f) {
   Scene sc = load(scene_path);
   RunOptions opt;
-  opt.output_file = out;
-  opt.progress = progress;
+  opt.output_file = f.out;
+  opt.progress = !f.no_progress;
   opt.log = &std::cout;
+  opt.resume_from = f.resume;
+  // A checkpoint beside the output by default: <output stem>.ckpt.h5, written at the end, on an
+  // interruption and every --checkpoint-every.
+  const std::string out = f.out.empty() ? sc.output_file : f.out;
+  opt.checkpoint_file = f.checkpoint;
+  if (opt.checkpoint_file.empty() && !out.empty()) {
+    const auto dot = out.rfind('.');
+    opt.checkpoint_file = (dot == std::string::npos ? out : out.substr(0, dot)) + ".ckpt.h5";
+  }
+  if (f.checkpoint_every > 0) {
+    TimestepInfo ti;
+    const System s = build_system(sc, &ti);
+    opt.checkpoint_every = std::max<std::int64_t>(1, std::llround(f.checkpoint_every / s.dt));
+  }
   const RunResult r = run_scene(sc, opt);
-  print_result(sc, r, out.empty() ? sc.output_file : out);
+  print_result(sc, r, out, scene_path, opt.checkpoint_file);
   return r.interrupted ? 130 : 0;
 }
 
@@ -60,12 +83,15 @@ int main(int argc, char** argv) {
   bool show_version = false;
   app.add_flag("--version", show_version, "print version and build provenance");
 
-  std::string scene_path, out;
-  bool no_progress = false;
+  std::string scene_path;
+  RunFlags run_flags;
   auto* run = app.add_subcommand("run", "run a scene file (or embedded:NAME) and write H5MD output");
   run->add_option("scene", scene_path, "scene YAML file, or embedded:NAME")->required();
-  run->add_option("-o,--output", out, "H5MD output file (overrides output.file)");
-  run->add_flag("--no-progress", no_progress, "no progress line even on a terminal");
+  run->add_option("-o,--output", run_flags.out, "H5MD output file (overrides output.file)");
+  run->add_flag("--no-progress", run_flags.no_progress, "no progress line even on a terminal");
+  run->add_option("--checkpoint", run_flags.checkpoint, "checkpoint file (default: <output stem>.ckpt.h5)");
+  run->add_option("--checkpoint-every", run_flags.checkpoint_every, "also write the checkpoint every this much time");
+  run->add_option("--resume", run_flags.resume, "continue bit-identically from this checkpoint (same scene)");
 
   std::string check_path;
   auto* check = app.add_subcommand("check", "validate a scene file without running it");
@@ -101,7 +127,7 @@ int main(int argc, char** argv) {
       for (const auto& [k, v] : provenance()) fmt::print("{}: {}\n", k, v);
       return 0;
     }
-    if (*run) return cmd_run(scene_path, out, !no_progress);
+    if (*run) return cmd_run(scene_path, run_flags);
     if (*verify) return verify_wp ? cmd_work_precision(verify_json) : cmd_verify(verify_filter, verify_json, verify_list);
     if (*analyze) return cmd_analyze(analyze_cmd);
     if (*golden) return cmd_golden(golden_cmd);
@@ -129,7 +155,7 @@ int main(int argc, char** argv) {
     // No subcommand: the main job -- the embedded default scene, then the analytic suite.
     fmt::print("demcheck: the main job: the embedded default scene, then the analytic contact suite "
                "(demcheck --help lists the commands)\n\n");
-    const int run_rc = cmd_run("embedded:default", "", true);
+    const int run_rc = cmd_run("embedded:default", RunFlags{});
     fmt::print("\nanalytic contact suite (also: demcheck verify), results in verify.json:\n");
     const int verify_rc = cmd_verify("", "verify.json", false);
     return run_rc != 0 ? run_rc : verify_rc;

@@ -13,6 +13,7 @@
 #include <fmt/format.h>
 
 #include "core/integrate/verlet.hpp"
+#include "core/io/checkpoint.hpp"
 #include "core/io/h5md_writer.hpp"
 #include "core/io/lammps_dump.hpp"
 #include "core/io/xdmf.hpp"
@@ -130,8 +131,19 @@ RunResult run_scene(const Scene& sc, const RunOptions& opt) {
 
   VelocityVerlet vv(s);
   contacts.clear();
-  vv.setup(want_frames ? &contacts : nullptr);
-  if (want_frames) emit();
+  if (!opt.resume_from.empty()) {
+    if (checkpoint_scene_text(opt.resume_from) != sc.text)
+      throw SceneError(opt.resume_from + ": the checkpoint was written by another scene text than " + sc.source +
+                       "; resume with the scene it was written with");
+    restore_checkpoint(opt.resume_from, s);
+    if (opt.log) *opt.log << fmt::format("resumed from {} at step {}, t = {:.6g}\n", opt.resume_from, s.step, s.time);
+  } else {
+    vv.setup(want_frames ? &contacts : nullptr);
+    if (want_frames) emit();
+  }
+  auto checkpoint = [&]() {
+    if (!opt.checkpoint_file.empty()) write_checkpoint(opt.checkpoint_file, sc.text, s);
+  };
   const double vmax = speed_limit(sc, s);
   check_stability(s, sc.max_overlap_fraction, vmax, ti);
 
@@ -139,7 +151,9 @@ RunResult run_scene(const Scene& sc, const RunOptions& opt) {
   const bool tty = opt.progress && isatty(STDERR_FILENO);
   const auto t0 = std::chrono::steady_clock::now();
   auto last = t0;
-  for (std::int64_t k = 1; k <= steps; ++k) {
+  const std::int64_t first_step = s.step;
+  res.steps = s.step;
+  for (std::int64_t k = s.step + 1; k <= steps; ++k) {
     const bool frame = want_frames && (k % every == 0 || k == steps);
     contacts.clear();
     vv.step(frame ? &contacts : nullptr);
@@ -147,12 +161,14 @@ RunResult run_scene(const Scene& sc, const RunOptions& opt) {
     else check_overlap(s, sc.max_overlap_fraction, ti);  // O(1): the force pass tracked the deepest contact
     if (frame) emit();
     res.steps = k;
+    if (opt.checkpoint_every > 0 && k % opt.checkpoint_every == 0 && k != steps) checkpoint();
     if (g_signal.load() != 0) {
       if (want_frames && !frame) {
         contacts.clear();
         emit();  // finish the current sample so nothing computed is lost (this frame has no contact list)
       }
       res.interrupted = true;
+      checkpoint();
       break;
     }
     if (tty && (k & 63) == 0) {
@@ -167,8 +183,10 @@ RunResult run_scene(const Scene& sc, const RunOptions& opt) {
     }
   }
   if (tty) std::fprintf(stderr, "\r%*s\r", 100, "");
+  if (!res.interrupted) checkpoint();
   res.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  res.particle_steps_per_second = res.wall_seconds > 0 ? s.particles.size() * res.steps / res.wall_seconds : 0;
+  res.particle_steps_per_second =
+      res.wall_seconds > 0 ? double(s.particles.size()) * double(res.steps - first_step) / res.wall_seconds : 0;
   res.neighbor_builds = s.list.builds();
   if (h5) {
     h5->close();

@@ -24,6 +24,13 @@ struct RunOptions {
   bool progress = true;         // a progress line on stderr when it is a terminal
   std::ostream* log = nullptr;  // where the start-up figures go (nullptr: nowhere)
   std::function<void(const Snapshot&)> on_frame;  // called for every output frame
+  // Checkpoints (core/io/checkpoint.hpp): written every `checkpoint_every` steps (0: never), at
+  // the end of the run and when it is interrupted, when `checkpoint_file` is non-empty.
+  std::string checkpoint_file;
+  std::int64_t checkpoint_every = 0;
+  // Continue a run from this checkpoint (the scene must be the one it was written with): the
+  // state is restored, no set-up force pass runs, and frames continue after the checkpoint's step.
+  std::string resume_from;
 };
 
 struct RunResult {

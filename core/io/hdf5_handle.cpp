@@ -338,7 +338,9 @@ void write_array(hid_t loc, const std::string& name, const std::vector<hsize_t>&
   Dataspace space(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr));
   PropList dcpl = track_times_off(H5P_DATASET_CREATE);
   Dataset d(H5Dcreate2(loc, name.c_str(), H5T_IEEE_F64LE, space.id(), H5P_DEFAULT, dcpl.id(), H5P_DEFAULT));
-  if (!d || H5Dwrite(d.id(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0)
+  hsize_t count = 1;
+  for (hsize_t e : dims) count *= e;
+  if (!d || (count > 0 && H5Dwrite(d.id(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0))
     fail(where(loc, name), "cannot write dataset");
 }
 

@@ -36,6 +36,16 @@ class VerletList {
   double accumulated_offset() const { return le_shift_; }
   void advance_offset(double ds) { le_shift_ += ds; }
 
+  // Checkpoint/restart: the positions the skin criterion measures from, and a restore of the whole
+  // list state so that a resumed run rebuilds on the same steps as an uninterrupted one.
+  const std::vector<Vec3>& reference_positions() const { return x_at_build_; }
+  void restore(std::vector<Pair> pairs, std::vector<Vec3> x_at_build, double le_shift, long builds) {
+    pairs_ = std::move(pairs);
+    x_at_build_ = std::move(x_at_build);
+    le_shift_ = le_shift;
+    builds_ = builds;
+  }
+
  private:
   double skin_;
   std::vector<Pair> pairs_;

@@ -1,0 +1,94 @@
+// SPDX-License-Identifier: MIT
+// Checkpoint and restart: 2N steps in one run equal N steps + checkpoint + N resumed steps, bit for
+// bit in every particle array, for scenes that exercise every piece of state: Lees-Edwards with
+// friction (pair histories, image offset, the Consistent scheme's previous forces), and the shear
+// cell (glued groups, a pressure-controlled wall, the drive).
+#include <gtest/gtest.h>
+
+#include "core/integrate/run.hpp"
+#include "core/io/checkpoint.hpp"
+#include "core/scene/embedded.hpp"
+#include "core/scene/scene.hpp"
+
+using namespace demcheck;
+
+namespace {
+
+std::string embedded(const std::string& name) {
+  for (const auto& e : embedded_scenes())
+    if (e.name == name) return e.text;
+  return "";
+}
+
+const char* kCell = R"(
+scene: restart-cell
+dimension: 2
+domain: {size: [16, 24], periodic: [x]}
+particles: {shape: disk, count: 120, diameter: {mean: 1.0, spread: 0.2}, seed: 4}
+contact:
+  normal: {law: linear, stiffness: 2000, restitution: 0.1}
+  tangential: {law: history, friction: 0.4}
+walls:
+  - {type: glued, side: bottom, thickness: 2.0}
+  - {type: glued, side: top, thickness: 2.0, pressure: 1.0}
+  - {type: plane, name: floor, normal: [0, 1], point: [0, -0.5]}
+drive: {mean_shear_rate: 0.2}
+time: {dt_over_tc: 0.02, steps: 10}
+)";
+
+// The last frame of a run of `steps` steps (optionally resumed from / checkpointing to `ckpt`).
+Snapshot run_to(const std::string& text, std::int64_t steps, const std::string& resume, const std::string& ckpt) {
+  Scene sc = load_scene_text(text, "restart");
+  sc.steps = steps;
+  sc.duration = 0;
+  sc.output_every = 0;
+  Snapshot last;
+  RunOptions o;
+  o.progress = false;
+  o.on_frame = [&](const Snapshot& s) { last = s; };
+  o.resume_from = resume;
+  o.checkpoint_file = ckpt;
+  run_scene(sc, o);
+  return last;
+}
+
+void expect_bit_identical(const Snapshot& a, const Snapshot& b, const char* what) {
+  ASSERT_EQ(a.step, b.step) << what;
+  EXPECT_EQ(a.time, b.time) << what;
+  ASSERT_EQ(a.size(), b.size()) << what;
+  std::size_t differ = 0;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    differ += a.position[i] != b.position[i] || a.velocity[i] != b.velocity[i] || a.omega[i] != b.omega[i];
+  EXPECT_EQ(differ, 0u) << what << ": particles whose x, v or omega differ";
+  EXPECT_EQ(a.box.le_offset, b.box.le_offset) << what;
+  ASSERT_EQ(a.contacts.size(), b.contacts.size()) << what;
+  for (std::size_t c = 0; c < a.contacts.size(); ++c) EXPECT_EQ(a.contacts[c].force, b.contacts[c].force) << what;
+}
+
+}  // namespace
+
+TEST(Restart, SplitRunIsBitIdenticalToOneRun) {
+  const std::string dir = ::testing::TempDir();
+  struct Case {
+    const char* name;
+    std::string text;
+    std::int64_t n;
+  };
+  for (const Case& c : {Case{"Lees-Edwards shear", embedded("default"), 1500}, Case{"shear cell", kCell, 1500}}) {
+    const std::string ckpt = dir + "/restart.ckpt.h5";
+    const Snapshot whole = run_to(c.text, 2 * c.n, "", "");
+    const Snapshot half = run_to(c.text, c.n, "", ckpt);
+    ASSERT_EQ(half.step, c.n);
+    const Snapshot resumed = run_to(c.text, 2 * c.n, ckpt, "");
+    ASSERT_FALSE(whole.contacts.empty()) << c.name;
+    expect_bit_identical(whole, resumed, c.name);
+    // And the test can fail: the half-way state is not the end state.
+    EXPECT_NE(half.position[0], whole.position[0]) << c.name;
+  }
+}
+
+TEST(Restart, CheckpointOfAnotherSceneIsRefused) {
+  const std::string ckpt = ::testing::TempDir() + "/other.ckpt.h5";
+  run_to(kCell, 20, "", ckpt);
+  EXPECT_THROW(run_to(embedded("default"), 40, ckpt, ""), SceneError);
+}
