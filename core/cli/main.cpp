@@ -8,6 +8,7 @@
 #include "core/cli/analyze.hpp"
 #include "core/cli/crosscheck.hpp"
 #include "core/cli/golden.hpp"
+#include "core/cli/validate.hpp"
 #include "core/cli/verify.hpp"
 #include "core/integrate/run.hpp"
 #include "core/io/io_error.hpp"
@@ -111,6 +112,8 @@ int main(int argc, char** argv) {
   auto* analyze = add_analyze_command(app, analyze_cmd);
   CrosscheckCommand crosscheck_cmd;
   auto* crosscheck = add_crosscheck_command(app, crosscheck_cmd);
+  ValidateCommand validate_cmd;
+  auto* validate = add_validate_command(app, validate_cmd);
   GoldenCommand golden_cmd;
   auto* golden = add_golden_command(app, golden_cmd);
 
@@ -134,6 +137,7 @@ int main(int argc, char** argv) {
     if (*verify) return verify_wp ? cmd_work_precision(verify_json) : cmd_verify(verify_filter, verify_json, verify_list);
     if (*analyze) return cmd_analyze(analyze_cmd);
     if (*golden) return cmd_golden(golden_cmd);
+    if (*validate) return cmd_validate(validate_cmd);
     if (*crosscheck) return cmd_crosscheck(crosscheck_cmd);
     if (*check) {
       Scene sc = load(check_path);

@@ -64,6 +64,7 @@ GoldenRegime load_golden(const std::string& dir) {
   g.dir = dir;
   g.name = root.required<std::string>("regime");
   g.description = root.optional<std::string>("description", "");
+  g.law_max_scatter = root.positive_or<double>("law_max_scatter", g.law_max_scatter);
   const MapReader sizes = root.map("sizes");
   for (const std::string& k : sizes.keys()) {
     if (k != "ci" && k != "paper") throw sizes.error(k, "expected the sizes 'ci' and 'paper'");
@@ -189,8 +190,7 @@ void regen_golden(const GoldenRegime& g, const std::string& size, const std::str
   if (log) log("wrote " + tol_path);
 }
 
-GoldenCheck check_golden(const GoldenRegime& g, const std::string& size, const std::string& work_dir,
-                         const std::function<void(const std::string&)>& log) {
+GoldenCheck compare_golden(const GoldenRegime& g, const std::string& size, const std::map<std::string, double>& m) {
   const nlohmann::json ref = read_json(g.dir + "/reference.json");
   if (!ref.contains(size)) throw IoError(g.dir + "/reference.json: no '" + size + "' reference (regen it)");
   const YamlDoc doc = YamlDoc::from_file(g.dir + "/tolerances.yaml");
@@ -198,7 +198,6 @@ GoldenCheck check_golden(const GoldenRegime& g, const std::string& size, const s
   GoldenCheck c;
   c.regime = g.name;
   c.size = size;
-  const std::map<std::string, double> m = run_golden(g, size, g.sizes.at(size).seeds.front(), work_dir, log, &c.run_seconds);
   for (const auto& [k, entry] : ref[size]["metrics"].items()) {
     if (!tol.has(k)) throw tol.error_here("no tolerance for metric '" + k + "'");
     const MapReader t = tol.map(k);
@@ -216,6 +215,15 @@ GoldenCheck check_golden(const GoldenRegime& g, const std::string& size, const s
     c.rows.push_back(row);
   }
   tol.finish();
+  return c;
+}
+
+GoldenCheck check_golden(const GoldenRegime& g, const std::string& size, const std::string& work_dir,
+                         const std::function<void(const std::string&)>& log) {
+  double seconds = 0;
+  const std::map<std::string, double> m = run_golden(g, size, g.sizes.at(size).seeds.front(), work_dir, log, &seconds);
+  GoldenCheck c = compare_golden(g, size, m);
+  c.run_seconds = seconds;
   return c;
 }
 

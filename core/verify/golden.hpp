@@ -29,6 +29,9 @@ struct GoldenRegime {
   std::string name, dir, description;
   std::map<std::string, GoldenSize> sizes;  // "ci", "paper"
   AnalyzeOptions analysis;                  // inputs are filled in per run
+  // `demcheck validate`: largest relative scatter of the closed cells about mu = c_mu sqrt(Pe)
+  // that still counts as on the law (golden.yaml `law_max_scatter`).
+  double law_max_scatter = 0.15;
 };
 
 struct GoldenTolerance {
@@ -61,6 +64,8 @@ std::map<std::string, double> run_golden(const GoldenRegime& g, const std::strin
 // Every seed of the size; rewrites reference.json, writes tolerances.yaml if missing.
 void regen_golden(const GoldenRegime& g, const std::string& size, const std::string& work_dir,
                   const std::function<void(const std::string&)>& log);
+// Metrics (of any run, from any code) against reference.json within tolerances.yaml.
+GoldenCheck compare_golden(const GoldenRegime& g, const std::string& size, const std::map<std::string, double>& m);
 // The size's first seed against reference.json within tolerances.yaml.
 GoldenCheck check_golden(const GoldenRegime& g, const std::string& size, const std::string& work_dir,
                          const std::function<void(const std::string&)>& log);

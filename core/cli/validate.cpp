@@ -1,0 +1,127 @@
+// SPDX-License-Identifier: MIT
+// `demcheck validate`: runs the regime's analysis on another code's dumps (LAMMPS dump custom +
+// dump local, or H5MD), compares the numbers with the regime's golden reference within its
+// tolerances, and checks the paper's scaling: the closed cells lie on mu = c_mu sqrt(Pe) (their
+// relative scatter about the fit at most --max-scatter). Writes DIR/summary.json,
+// DIR/validation.json and, with --junit, a JUnit XML file for CI systems.
+#include "core/cli/validate.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <filesystem>
+
+#include <nlohmann/json.hpp>
+
+#include "core/util/atomic_file.hpp"
+#include "core/util/provenance.hpp"
+#include "core/verify/golden.hpp"
+
+namespace demcheck {
+namespace {
+
+std::string xml_escape(const std::string& s) {
+  std::string o;
+  for (char c : s) {
+    if (c == '&') o += "&amp;";
+    else if (c == '<') o += "&lt;";
+    else if (c == '>') o += "&gt;";
+    else if (c == '"') o += "&quot;";
+    else o += c;
+  }
+  return o;
+}
+
+}  // namespace
+
+CLI::App* add_validate_command(CLI::App& app, ValidateCommand& c) {
+  auto* v = app.add_subcommand("validate", "validate another DEM code's run against a regime's golden data and the paper's scaling");
+  v->add_option("regime", c.regime, "regime under golden/ (demcheck golden list)")->required();
+  v->add_option("inputs", c.inputs, "H5MD files, or LAMMPS dump custom files (with --contacts)")->required();
+  v->add_option("--contacts", c.contacts, "LAMMPS dump local files, one per LAMMPS input (docs/lammps_dumps.md)");
+  v->add_option("--size", c.size, "which reference: ci or paper")->capture_default_str()->check(CLI::IsMember({"ci", "paper"}));
+  v->add_option("--root", c.root, "folder holding the regimes (default: the source tree's golden/)");
+  v->add_option("-o,--output", c.output, "folder for summary.json, fields.h5 and validation.json")->capture_default_str();
+  v->add_option("--junit", c.junit, "also write the verdicts as JUnit XML");
+  v->add_option("--from", c.t_from, "first time to average (default: the regime's)");
+  v->add_option("--dimension", c.dimension, "2 or 3 (LAMMPS dumps do not say)")->check(CLI::IsMember({2, 3}));
+  v->add_option("--le-shear-rate", c.le_shear_rate, "Lees-Edwards shear rate of a LAMMPS input");
+  v->add_option("--max-scatter", c.max_scatter,
+                "largest relative scatter of the closed cells about mu = c_mu sqrt(Pe) (default: the regime's "
+                "law_max_scatter, 0.15 unless golden.yaml says)");
+  return v;
+}
+
+int cmd_validate(ValidateCommand& c) {
+  std::string root = c.root;
+#ifdef DEMCHECK_GOLDEN_DIR
+  if (root.empty() && std::filesystem::exists(DEMCHECK_GOLDEN_DIR)) root = DEMCHECK_GOLDEN_DIR;
+#endif
+  if (root.empty()) root = "golden";
+  const GoldenRegime g = load_golden(root + "/" + c.regime);
+  AnalyzeOptions o = g.analysis;
+  if (std::isfinite(c.t_from)) o.t_from = c.t_from;
+  o.dimension = c.dimension;
+  o.le_shear_rate = c.le_shear_rate;
+  std::size_t next = 0;
+  for (const std::string& in : c.inputs) {
+    const bool h5 = in.size() > 3 && (in.substr(in.size() - 3) == ".h5" || in.substr(in.size() - 5) == ".h5md");
+    o.inputs.push_back({in, !h5 && next < c.contacts.size() ? c.contacts[next++] : ""});
+  }
+  if (next < c.contacts.size()) throw std::invalid_argument("more --contacts files than LAMMPS inputs");
+
+  const AnalyzeResult r = analyze(o);
+  const nlohmann::json summary = summary_json(r, o);
+  std::filesystem::create_directories(c.output);
+  write_fields_h5(c.output + "/fields.h5", r.fields, r.rheology, summary);
+  write_file_atomically(c.output + "/summary.json", summary.dump(2) + "\n");
+
+  GoldenCheck k = compare_golden(g, c.size, golden_metrics(r));
+  GoldenRow law;
+  law.metric = "closed_cells_on_the_law";
+  law.reference = 0;
+  law.measured = r.fit.scatter_rel;
+  law.tolerance = std::isfinite(c.max_scatter) ? c.max_scatter : g.law_max_scatter;
+  law.pass = r.fit.n_closed > 0 && r.fit.scatter_rel <= law.tolerance;
+  law.reason = fmt::format("relative rms scatter of the {} closed cells about mu = c_mu sqrt(Pe) (paper: the closed "
+                           "points collapse on the law); none closed fails",
+                           r.fit.n_closed);
+  k.rows.push_back(law);
+
+  fmt::print("validation of {} against {} ({} reference), {} frames\n", fmt::join(c.inputs, " "), g.name, c.size,
+             r.frames);
+  fmt::print("{:<26} {:>12} {:>12} {:>11} {:>10} {:>7}\n", "check", "reference", "measured", "difference", "tolerance",
+             "verdict");
+  nlohmann::json rows = nlohmann::json::array();
+  std::string xml;
+  int failures = 0;
+  for (const GoldenRow& row : k.rows) {
+    fmt::print("{:<26} {:>12.5g} {:>12.5g} {:>11.3g} {:>10.3g} {:>7}\n", row.metric, row.reference, row.measured,
+               row.measured - row.reference, row.tolerance, row.pass ? "pass" : "FAIL");
+    rows.push_back({{"check", row.metric}, {"reference", row.reference}, {"measured", row.measured},
+                    {"tolerance", row.tolerance}, {"pass", row.pass}, {"reason", row.reason}});
+    xml += fmt::format("  <testcase classname=\"demcheck.validate.{}\" name=\"{}\">", g.name, row.metric);
+    if (!row.pass) {
+      ++failures;
+      xml += fmt::format("<failure message=\"{}: measured {:.6g}, reference {:.6g}, tolerance {:.3g}\">{}</failure>",
+                         row.metric, row.measured, row.reference, row.tolerance, xml_escape(row.reason));
+    }
+    xml += "</testcase>\n";
+  }
+  for (const std::string& w : r.warnings) fmt::print("warning: {}\n", w);
+  const bool pass = failures == 0;
+  fmt::print("{}: {} of {} checks failed; wrote {}/validation.json\n", pass ? "PASS" : "FAIL", failures, k.rows.size(),
+             c.output);
+  write_file_atomically(c.output + "/validation.json",
+                        nlohmann::json{{"regime", g.name}, {"size", c.size}, {"pass", pass}, {"checks", rows},
+                                       {"inputs", r.inputs}, {"provenance", provenance()}}
+                                .dump(2) +
+                            "\n");
+  if (!c.junit.empty())
+    write_file_atomically(c.junit, fmt::format("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuite name=\"demcheck "
+                                               "validate {}\" tests=\"{}\" failures=\"{}\">\n{}</testsuite>\n",
+                                               g.name, k.rows.size(), failures, xml));
+  return pass ? 0 : 1;
+}
+
+}  // namespace demcheck

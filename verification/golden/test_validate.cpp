@@ -1,0 +1,71 @@
+// SPDX-License-Identifier: MIT
+// `demcheck validate`: a run exported as LAMMPS dumps validates against its regime (exit 0, a
+// JUnit file with no failure), the same run with its contact forces scaled by 1/4 (a dump written
+// in the wrong stress units) fails naming the pressure, and bad input exits 2.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
+#include "core/io/h5md_reader.hpp"
+#include "core/io/lammps_local.hpp"
+#include "core/verify/golden.hpp"
+
+using namespace demcheck;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+int run(const std::string& args, const std::string& log) {
+  return WEXITSTATUS(std::system((std::string(DEMCHECK_BINARY) + " " + args + " > " + log + " 2>&1").c_str()));
+}
+
+}  // namespace
+
+TEST(Validate, LammpsExportPassesAndWrongUnitsFail) {
+  const fs::path root = fs::path(::testing::TempDir()) / "validate_root";
+  const fs::path dir = root / "tiny";
+  fs::create_directories(dir);
+  std::ofstream(dir / "scene.yaml") << "scene: tiny\ndimension: 2\ndomain: {size: [12, 16], periodic: [x]}\n"
+                                       "particles: {shape: disk, count: 60, diameter: {mean: 1.0, spread: 0.2}, seed: 5}\n"
+                                       "contact:\n  normal: {law: linear, stiffness: 2000, restitution: 0.1}\n"
+                                       "  tangential: {law: history, friction: 0.4}\n"
+                                       "walls:\n  - {type: glued, side: bottom, thickness: 2.0}\n"
+                                       "  - {type: glued, side: top, thickness: 2.0, pressure: 1.0}\n"
+                                       "drive: {mean_shear_rate: 0.2}\n"
+                                       "time: {dt_over_tc: 0.02, duration: 8}\noutput: {every: 0.5}\n";
+  // 60 grains for 5 time units scatter by about 0.25 about the law; the regime says so.
+  std::ofstream(dir / "golden.yaml") << "regime: tiny\nlaw_max_scatter: 0.5\nsizes:\n  ci: {scene: scene.yaml, seeds: [5, 6]}\n"
+                                        "analysis: {from: 3, axes: z, width: 1.0, blocks: 4, resamples: 20}\n";
+  fs::remove(dir / "tolerances.yaml");
+  fs::remove(dir / "reference.json");
+  const std::string work = (root / "work").string();
+  regen_golden(load_golden(dir.string()), "ci", work, nullptr);
+
+  // The seed-5 run as another code would deliver it: LAMMPS dump custom + dump local.
+  std::vector<Snapshot> frames = read_h5md(work + "/tiny-ci-seed5.h5");
+  ASSERT_GT(frames.size(), 10u);
+  const std::string atoms = (root / "run.lammpstrj").string(), local = (root / "run.local").string();
+  export_lammps(frames, atoms, local);
+  const std::string out = (root / "out").string(), log = (root / "log.txt").string();
+  const std::string common = "validate tiny --root " + root.string() + " --dimension 2 -o " + out;
+  EXPECT_EQ(run(common + " " + atoms + " --contacts " + local + " --junit " + out + "/junit.xml", log), 0) << slurp(log);
+  EXPECT_NE(slurp(out + "/junit.xml").find("failures=\"0\""), std::string::npos) << slurp(out + "/junit.xml");
+
+  for (auto& s : frames)
+    for (auto& c : s.contacts) c.force *= 0.25;
+  export_lammps(frames, atoms, local);
+  EXPECT_EQ(run(common + " " + atoms + " --contacts " + local + " --junit " + out + "/junit.xml", log), 1) << slurp(log);
+  const std::string junit = slurp(out + "/junit.xml");
+  EXPECT_NE(junit.find("name=\"pzz_mean\"><failure"), std::string::npos) << junit;
+  EXPECT_EQ(junit.find("name=\"phi_mean\"><failure"), std::string::npos) << junit;  // the grains are the same
+
+  EXPECT_EQ(run(common + " /nonexistent.lammpstrj", log), 2) << slurp(log);
+  EXPECT_EQ(run("validate no_such_regime --root " + root.string() + " " + atoms, log), 2) << slurp(log);
+}
