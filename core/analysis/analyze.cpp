@@ -12,6 +12,7 @@
 #include "core/io/h5md_reader.hpp"
 #include "core/io/io_error.hpp"
 #include "core/io/lammps_local.hpp"
+#include "core/lammps/translate.hpp"
 
 namespace demcheck {
 namespace {
@@ -132,6 +133,7 @@ AnalyzeResult analyze(const AnalyzeOptions& opt) {
     throw std::invalid_argument(fmt::format("no frame lies in the time window [{}, {}]", opt.t_from, opt.t_to));
 
   Snapshot first = sources[refs[0].source]->read(refs[0].frame);
+  if (opt.plane_xy) lammps_xy_to_xz(first);
   if (opt.dimension != 0) first.dimension = opt.dimension;
   double dsum = 0;
   std::size_t nfree = 0;
@@ -151,6 +153,7 @@ AnalyzeResult analyze(const AnalyzeOptions& opt) {
   bool warned_mass = false, any_contacts = false;
   for (std::size_t k = 0; k < refs.size(); ++k) {
     Snapshot s = k == 0 ? first : sources[refs[k].source]->read(refs[k].frame);
+    if (k > 0 && opt.plane_xy) lammps_xy_to_xz(s);  // the first frame was mapped above
     if (opt.dimension != 0) s.dimension = opt.dimension;
     if (std::isfinite(opt.le_shear_rate)) s.box.le_velocity = opt.le_shear_rate * s.box.length.z();
     bool massless = true;

@@ -24,6 +24,7 @@ struct AnalyzeInput {
 struct AnalyzeOptions {
   std::vector<AnalyzeInput> inputs;
   int dimension = 0;                     // 0: the file's (H5MD), else 3; LAMMPS dumps do not say
+  bool plane_xy = false;                 // the input's 2D flow plane is x-y (LAMMPS): map it to x-z
   std::array<bool, 3> axes = {false, false, true};  // gridded axes (default: layers along z)
   std::vector<double> width;             // kernel sd per gridded axis (1 value: all); empty: d
   std::vector<double> spacing;           // cell size per gridded axis; empty: width / 2

@@ -39,6 +39,7 @@ CLI::App* add_analyze_command(CLI::App& app, AnalyzeCommand& c) {
   a->add_option("--seed", o.bootstrap.seed, "bootstrap seed")->capture_default_str();
   a->add_option("--dimension", o.dimension, "2 or 3 (LAMMPS dumps do not say; H5MD files do)")
       ->check(CLI::IsMember({2, 3}));
+  a->add_flag("--plane-xy", o.plane_xy, "2D input in the x-y plane (LAMMPS 2D): mapped to the core's x-z, D = 2");
   a->add_option("--le-shear-rate", o.le_shear_rate,
                 "Lees-Edwards shear rate of a LAMMPS input (its dump has the tilt, not the rate)");
   a->add_option("--particle-density", o.particle_density, "rho_p (default: total mass / total sphere volume)");

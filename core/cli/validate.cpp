@@ -45,6 +45,7 @@ CLI::App* add_validate_command(CLI::App& app, ValidateCommand& c) {
   v->add_option("--junit", c.junit, "also write the verdicts as JUnit XML");
   v->add_option("--from", c.t_from, "first time to average (default: the regime's)");
   v->add_option("--dimension", c.dimension, "2 or 3 (LAMMPS dumps do not say)")->check(CLI::IsMember({2, 3}));
+  v->add_flag("--plane-xy", c.plane_xy, "2D input in the x-y plane (LAMMPS 2D): mapped to the core's x-z");
   v->add_option("--le-shear-rate", c.le_shear_rate, "Lees-Edwards shear rate of a LAMMPS input");
   v->add_option("--max-scatter", c.max_scatter,
                 "largest relative scatter of the closed cells about mu = c_mu sqrt(Pe) (default: the regime's "
@@ -62,6 +63,7 @@ int cmd_validate(ValidateCommand& c) {
   AnalyzeOptions o = g.analysis;
   if (std::isfinite(c.t_from)) o.t_from = c.t_from;
   o.dimension = c.dimension;
+  o.plane_xy = c.plane_xy;
   o.le_shear_rate = c.le_shear_rate;
   std::size_t next = 0;
   for (const std::string& in : c.inputs) {

@@ -14,6 +14,7 @@ struct ValidateCommand {
   std::vector<std::string> inputs, contacts;
   double t_from = std::numeric_limits<double>::quiet_NaN();
   int dimension = 0;
+  bool plane_xy = false;
   double le_shear_rate = std::numeric_limits<double>::quiet_NaN();
   double max_scatter = std::numeric_limits<double>::quiet_NaN();  // NaN: the regime's
 };

@@ -14,6 +14,7 @@
 #include "core/integrate/run.hpp"
 #include "core/io/h5md_reader.hpp"
 #include "core/io/lammps_local.hpp"
+#include "core/lammps/translate.hpp"
 #include "core/scene/embedded.hpp"
 
 using namespace demcheck;
@@ -105,6 +106,35 @@ TEST(Pipeline, H5mdAndItsLammpsExportGiveTheSameFields) {
       EXPECT_NEAR(from_h5.fit.c_mu, from_dump.fit.c_mu, 1e-12) << c.scene;
     }
   }
+}
+
+// A 2D run written as LAMMPS writes 2D (the x-y plane: y and z exchanged, the box's y edge the
+// flow's z) and read back with plane_xy gives the same fields as the H5MD file.
+TEST(Pipeline, LammpsXyPlaneIsMappedToXz) {
+  const std::string dir = ::testing::TempDir();
+  const std::string h5 = dir + "/pipe_xy.h5";
+  run_short("shear2d_walls", 3.0, 0.5, h5);
+  std::vector<Snapshot> frames = read_h5md(h5);
+  for (Snapshot& s : frames) {
+    for (auto* v : {&s.position, &s.velocity})
+      for (Vec3& x : *v) x = to_lammps_frame(x, 2);
+    for (Vec3& w : s.omega) w = to_lammps_frame_pseudo(w, 2);
+    for (auto& c : s.contacts) c.force = to_lammps_frame(c.force, 2), c.branch = to_lammps_frame(c.branch, 2);
+    s.box.lo = to_lammps_frame(s.box.lo, 2);
+    s.box.length = to_lammps_frame(s.box.length, 2);
+    std::swap(s.box.periodic[1], s.box.periodic[2]);
+  }
+  export_lammps(frames, dir + "/pipe_xy.lammpstrj", dir + "/pipe_xy.local");
+  AnalyzeOptions o;
+  o.blocks = 2;
+  o.bootstrap.resamples = 20;
+  o.inputs = {{h5, ""}};
+  const AnalyzeResult a = analyze(o);
+  o.inputs = {{dir + "/pipe_xy.lammpstrj", dir + "/pipe_xy.local"}};
+  o.plane_xy = true;
+  const AnalyzeResult b = analyze(o);
+  EXPECT_EQ(b.fields.dimension, 2);
+  expect_same_fields(a.fields, b.fields, "x-y plane");
 }
 
 TEST(Pipeline, TimeWindowAndEverySelectFrames) {
