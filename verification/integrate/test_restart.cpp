@@ -4,6 +4,7 @@
 // friction (pair histories, image offset, the Consistent scheme's previous forces), and the shear
 // cell (glued groups, a pressure-controlled wall, the drive).
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include "core/integrate/run.hpp"
 #include "core/io/checkpoint.hpp"
@@ -75,7 +76,8 @@ TEST(Restart, SplitRunIsBitIdenticalToOneRun) {
     std::int64_t n;
   };
   for (const Case& c : {Case{"Lees-Edwards shear", embedded("default"), 1500}, Case{"shear cell", kCell, 1500}}) {
-    const std::string ckpt = dir + "/restart.ckpt.h5";
+    // Unique per process: another build's suite may run at the same time in the same /tmp.
+    const std::string ckpt = dir + "/restart_" + std::to_string(getpid()) + ".ckpt.h5";
     const Snapshot whole = run_to(c.text, 2 * c.n, "", "");
     const Snapshot half = run_to(c.text, c.n, "", ckpt);
     ASSERT_EQ(half.step, c.n);
@@ -88,7 +90,7 @@ TEST(Restart, SplitRunIsBitIdenticalToOneRun) {
 }
 
 TEST(Restart, CheckpointOfAnotherSceneIsRefused) {
-  const std::string ckpt = ::testing::TempDir() + "/other.ckpt.h5";
+  const std::string ckpt = ::testing::TempDir() + "/other_" + std::to_string(getpid()) + ".ckpt.h5";
   run_to(kCell, 20, "", ckpt);
   EXPECT_THROW(run_to(embedded("default"), 40, ckpt, ""), SceneError);
 }
