@@ -79,16 +79,21 @@ void read_atoms(Lines& in, const std::vector<std::string>& cols, std::int64_t n,
     if (x[a] < 0) in.fail(std::string("missing required column '") + axis[a] + "' (or '" + axis[a] + "u') in ITEM: ATOMS");
 
   const std::size_t count = static_cast<std::size_t>(n);
-  s.id.resize(count);
-  s.position.assign(count, Vec3::Zero());
-  s.velocity.assign(count, Vec3::Zero());
-  s.omega.assign(count, Vec3::Zero());
-  s.radius.assign(count, 0.0);
-  s.mass.assign(count, 0.0);
-  s.fixed.assign(count, 0);
+  // The arrays grow with the lines actually read, not with the declared count: a short file that
+  // declares 1e18 atoms must fail on its missing lines, not allocate (found by verification/fuzz).
+  auto grow = [&s](std::size_t size) {
+    s.id.resize(size);
+    s.position.resize(size, Vec3::Zero());
+    s.velocity.resize(size, Vec3::Zero());
+    s.omega.resize(size, Vec3::Zero());
+    s.radius.resize(size, 0.0);
+    s.mass.resize(size, 0.0);
+    s.fixed.resize(size, 0);
+  };
   std::string line;
   for (std::size_t q = 0; q < count; ++q) {
     in.need(line, std::to_string(count) + " atom lines, found " + std::to_string(q));
+    if (q == s.id.size()) grow(std::min(count, std::max<std::size_t>(1024, 2 * q)));
     const std::vector<std::string> t = split(line);
     if (t.size() != cols.size())
       in.fail("expected " + std::to_string(cols.size()) + " fields, found " + std::to_string(t.size()));

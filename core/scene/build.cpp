@@ -123,7 +123,12 @@ void add_particles(const Scene& sc, System& s) {
     else { req.lo.z() = s.box.lo.z() + s.box.length.z() - w.thickness; zhi = std::min(zhi, req.lo.z()); }
     const double area = sc.dimension == 2 ? s.box.length.x() : s.box.length.x() * s.box.length.y();
     const double d = ps.generate->mean_diameter;
-    const std::size_t pool = static_cast<std::size_t>(4.0 * area * w.thickness / (d * d * (sc.dimension == 2 ? 1.0 : d))) + 8;
+    const double pool_d = 4.0 * area * w.thickness / (d * d * (sc.dimension == 2 ? 1.0 : d)) + 8;
+    // The wall's grains count against limits.max_particles too: refuse before allocating.
+    if (!(pool_d <= double(sc.max_particles)))
+      throw SceneError(fmt::format("{}: walls: the glued wall '{}' would need up to {:.3g} grains, more than "
+                                   "limits.max_particles = {}", sc.source, w.name, pool_d, sc.max_particles));
+    const std::size_t pool = static_cast<std::size_t>(pool_d);
     req.radii = draw_radii(*ps.generate, pool, rng);
     std::vector<double> radii;
     const auto xs = place_particles(s.box, req, rng, obstacles, obstacle_r, &radii);

@@ -90,6 +90,13 @@ std::vector<Vec3> place_particles(const Box& box, const PackingRequest& req, Ran
   double cell = 2.0 * rmax;
   for (int a = 0; a < 3; ++a)
     if (box.periodic[a]) cell = std::max(cell, box.length[a] / std::max(1.0, std::floor(box.length[a] / (2.0 * rmax))));
+  // The hash grid and the lattice count cells in integers: a domain of more than 1e9 grain
+  // diameters along an axis would overflow them (found by verification/fuzz).
+  for (int a = 0; a < 3; ++a)
+    if (!(box.length[a] / cell <= 1e9))
+      throw std::runtime_error(fmt::format("impossible packing: the domain is {:.3g} grain diameters along {}, more than "
+                                           "the 1e9 a packing can index",
+                                           box.length[a] / cell, "xyz"[a]));
   Grid grid(box, cell, req.dimension);
   for (std::size_t k = 0; k < obstacles.size(); ++k) grid.insert(obstacles[k], obstacle_radii[k]);
 
@@ -107,13 +114,16 @@ std::vector<Vec3> place_particles(const Box& box, const PackingRequest& req, Ran
     const double s = 2.0 * rmax * (1.0 + 1e-9);
     double lo[3], hi[3];
     long n[3];
+    double sites_d = 1.0;
     for (int a = 0; a < 3; ++a) {
       range(a, rmax, lo[a], hi[a]);
       const bool per = box.periodic[a] && hi[a] - lo[a] >= box.length[a];
-      n[a] = (req.dimension == 2 && a == 1) ? 1 : static_cast<long>(std::floor((hi[a] - lo[a]) / s)) + (per ? 0 : 1);
-      if (n[a] < 1) n[a] = 0;
+      const double na = (req.dimension == 2 && a == 1) ? 1.0 : std::floor((hi[a] - lo[a]) / s) + (per ? 0 : 1);
+      n[a] = na >= 1 ? static_cast<long>(na) : 0;  // na <= 1e9 + 1 (checked above): the cast is exact
+      sites_d *= double(n[a]);
     }
-    const long sites = n[0] * n[1] * n[2];
+    // Only as many sites as particles are ever visited; the count is capped so it cannot overflow.
+    const long sites = static_cast<long>(std::min(sites_d, 9e18));
     if (static_cast<std::size_t>(sites) < req.radii.size())
       throw std::runtime_error(fmt::format(
           "impossible packing: a lattice of spacing {:.4g} holds {} sites in the region, {} particles asked for; "

@@ -12,6 +12,8 @@
 #include <fstream>
 #include <limits>
 #include <sstream>
+
+#include <yaml-cpp/eventhandler.h>
 #include <stdexcept>
 #include <system_error>
 
@@ -328,22 +330,44 @@ YamlDoc::YamlDoc(std::string name, YAML::Node node) : name_(std::move(name)), no
   if (node_.IsMap()) root_ = detail::make_state(node_, name_, "", Mark{1, 1});
 }
 
+namespace {
+// Records where documents start and nothing else: counts the documents without building them.
+struct DocumentStarts : YAML::EventHandler {
+  std::vector<YAML::Mark> marks;
+  void OnDocumentStart(const YAML::Mark& m) override { marks.push_back(m); }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnMapEnd() override {}
+};
+}  // namespace
+
 YamlDoc YamlDoc::from_string(const std::string& text, const std::string& name) {
-  std::vector<YAML::Node> docs;
+  // Count at most two documents, then parse the first. YAML::LoadAll is not used: yaml-cpp 0.7
+  // loops forever on some malformed input (a lone ","), returning empty documents without
+  // consuming the bad token (jbeder/yaml-cpp#1040; found by verification/fuzz).
+  YAML::Node doc;
   try {
-    docs = YAML::LoadAll(text);
+    std::istringstream in(text);
+    YAML::Parser parser(in);
+    DocumentStarts starts;
+    while (starts.marks.size() < 2 && parser.HandleNextDocument(starts)) {
+    }
+    if (starts.marks.size() > 1) {
+      const Mark m = detail::to_mark(starts.marks[1]);
+      throw InputError(name, m.line, m.column, "", "expected a single YAML document; a second one starts here");
+    }
+    if (!starts.marks.empty()) doc = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     const Mark m = detail::to_mark(e.mark);
     throw InputError(name, m.line, m.column, "", e.msg);
   }
-  if (docs.empty() || (docs.size() == 1 && docs[0].IsNull()))
-    throw InputError(name, 0, 0, "", "empty document");
-  if (docs.size() > 1) {
-    const Mark m = detail::to_mark(docs[1].Mark());
-    throw InputError(name, m.line, m.column, "",
-                     fmt::format("expected a single YAML document, found {}", docs.size()));
-  }
-  return YamlDoc(name, docs[0]);
+  if (!doc || doc.IsNull()) throw InputError(name, 0, 0, "", "empty document");
+  return YamlDoc(name, doc);
 }
 
 YamlDoc YamlDoc::from_file(const std::string& path) {

@@ -177,6 +177,11 @@ TEST(LammpsDump, ReaderErrorsNameFileAndLine) {
             p + ":15: unexpected end of file, expected the next ITEM: line of the frame");
   EXPECT_EQ(error_of(dir, second + "\n" + second), "") << "two frames with a blank line between";
   EXPECT_EQ(error_of(dir, ""), "") << "an empty file has no frames";
+  // A frame that declares far more atoms than it has lines fails on the missing lines without
+  // allocating for the declared count (a fuzz finding: 1e18 atoms asked for std::length_error).
+  EXPECT_EQ(error_of(dir, "ITEM: TIMESTEP\n1\nITEM: NUMBER OF ATOMS\n1000000000000000000\nITEM: BOX BOUNDS pp pp pp\n"
+                          "0 1\n0 1\n0 1\nITEM: ATOMS id x y z\n1 0 0 0\n"),
+            p + ":10: unexpected end of file, expected 1000000000000000000 atom lines, found 1");
 }
 
 TEST(LammpsDump, MissingFileThrows) {
