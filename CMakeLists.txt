@@ -13,6 +13,7 @@ endif()
 option(DEMCHECK_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(DEMCHECK_BUILD_TESTS "Build the verification suites" ON)
 option(DEMCHECK_BUILD_BENCHMARKS "Build the Google Benchmark suites" ON)
+option(DEMCHECK_FUZZ "Build the libFuzzer targets (clang only; see verification/fuzz, ci/fuzz)" OFF)
 
 # One fixed floating-point contraction policy, so that every build variant gives bit-identical
 # trajectories (fused multiply-adds would change the last bits depending on the compiler's choice).
@@ -54,4 +55,7 @@ if(DEMCHECK_BUILD_TESTS)
 endif()
 if(DEMCHECK_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)
+endif()
+if(DEMCHECK_FUZZ)
+  add_subdirectory(verification/fuzz)
 endif()
