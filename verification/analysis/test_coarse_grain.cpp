@@ -45,12 +45,15 @@ Snapshot make(const Case& c, unsigned seed) {
 }
 
 // On a bounded axis the grid must hold every kernel whole for the integrals to be exact.
+// Cells no wider than half a kernel width (0.45 for the narrow ones): the identities hold for any
+// spacing, and wide kernels on fine 3D grids only cost time.
 GridSpec grid_for(const Snapshot& s, const Case& c, double w) {
-  GridSpec g = full_grid(s, c.axes, w, 0.45);
+  const double h = std::max(0.45, 0.5 * w);
+  GridSpec g = full_grid(s, c.axes, w, h);
   if (!c.periodic_z) {
     g.lo.z() -= g.cutoff * w + 1.0;
     g.hi.z() += g.cutoff * w + 1.0;
-    g.cells[2] = int(std::ceil((g.hi.z() - g.lo.z()) / 0.45));
+    g.cells[2] = int(std::ceil((g.hi.z() - g.lo.z()) / h));
   }
   return g;
 }
