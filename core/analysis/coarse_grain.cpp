@@ -43,7 +43,7 @@ CoarseGrainer::CoarseGrainer(const CoarseGrainOptions& opt) : opt_(opt) {
       opt_.grid.cells[a] = 1;
       continue;
     }
-    const char* axis = "xyz" + a;
+    const char* axis = &"xyz"[a];
     if (!(g.cells[a] >= 1)) throw std::invalid_argument(std::string("grid: axis ") + *axis + " needs at least one cell");
     if (!(g.hi[a] > g.lo[a])) throw std::invalid_argument(std::string("grid: axis ") + *axis + " needs hi > lo");
     if (!(g.width[a] > 0) || !std::isfinite(g.width[a]))
