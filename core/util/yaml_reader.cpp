@@ -359,7 +359,7 @@ YamlDoc YamlDoc::from_string(const std::string& text, const std::string& name) {
     }
     if (starts.marks.size() > 1) {
       const Mark m = detail::to_mark(starts.marks[1]);
-      throw InputError(name, m.line, m.column, "", "expected a single YAML document; a second one starts here");
+      throw InputError(name, m.line, m.column, "", "expected a single YAML document; a second document (or content yaml-cpp cannot parse) starts here");
     }
     if (!starts.marks.empty()) doc = YAML::Load(text);
   } catch (const YAML::Exception& e) {

@@ -153,7 +153,7 @@ TEST(YamlReader, EmptyOrMultipleDocumentsAndNonMapRootAreRejected) {
     EXPECT_STREQ(e.what(), "scene.yaml: empty document") << "text: " << text;
   }
   InputError e = input_error([] { YamlDoc::from_string("a: 1\n---\nb: 2\n", "scene.yaml"); });
-  EXPECT_EQ(e.message(), "expected a single YAML document; a second one starts here");
+  EXPECT_EQ(e.message(), "expected a single YAML document; a second document (or content yaml-cpp cannot parse) starts here");
   EXPECT_EQ(e.line(), 2);  // the --- that opens it
   // A lone "," made yaml-cpp 0.7's LoadAll loop forever (verification/fuzz finding): now an error.
   e = input_error([] { YamlDoc::from_string(",", "scene.yaml"); });
