@@ -10,35 +10,14 @@
 #include <nlohmann/json.hpp>
 
 #include "core/verify/golden.hpp"
+#include "verification/golden/tiny_regime.hpp"
 
 using namespace demcheck;
 namespace fs = std::filesystem;
 
-namespace {
-
-// A tiny regime (60 grains, 8 time units) in a scratch folder, so the mechanism test takes seconds.
-std::string tiny_regime() {
-  const fs::path dir = fs::path(::testing::TempDir()) / "golden_tiny";
-  fs::create_directories(dir);
-  std::ofstream(dir / "scene.yaml") << "scene: tiny\ndimension: 2\ndomain: {size: [12, 16], periodic: [x]}\n"
-                                       "particles: {shape: disk, count: 60, diameter: {mean: 1.0, spread: 0.2}, seed: 5}\n"
-                                       "contact:\n  normal: {law: linear, stiffness: 2000, restitution: 0.1}\n"
-                                       "  tangential: {law: history, friction: 0.4}\n"
-                                       "walls:\n  - {type: glued, side: bottom, thickness: 2.0}\n"
-                                       "  - {type: glued, side: top, thickness: 2.0, pressure: 1.0}\n"
-                                       "drive: {mean_shear_rate: 0.2}\n"
-                                       "time: {dt_over_tc: 0.02, duration: 8}\noutput: {every: 0.5}\n";
-  std::ofstream(dir / "golden.yaml") << "regime: tiny\nsizes:\n  ci: {scene: scene.yaml, seeds: [5, 6]}\n"
-                                        "analysis: {from: 3, axes: z, width: 1.0, blocks: 4, resamples: 20}\n";
-  fs::remove(dir / "tolerances.yaml");
-  fs::remove(dir / "reference.json");
-  return dir.string();
-}
-
-}  // namespace
-
 TEST(Golden, RegenThenCheckPassesAndATamperedReferenceFails) {
-  const std::string dir = tiny_regime(), work = ::testing::TempDir() + "/golden_tiny_work";
+  const std::string dir = test::tiny_regime(fs::path(::testing::TempDir()) / "golden_tiny"),
+                    work = ::testing::TempDir() + "/golden_tiny_work";
   const GoldenRegime g = load_golden(dir);
   regen_golden(g, "ci", work, nullptr);
   ASSERT_TRUE(fs::exists(dir + "/tolerances.yaml"));

@@ -11,6 +11,7 @@
 #include "core/io/h5md_reader.hpp"
 #include "core/io/lammps_local.hpp"
 #include "core/verify/golden.hpp"
+#include "verification/golden/tiny_regime.hpp"
 
 using namespace demcheck;
 namespace fs = std::filesystem;
@@ -30,21 +31,8 @@ int run(const std::string& args, const std::string& log) {
 
 TEST(Validate, LammpsExportPassesAndWrongUnitsFail) {
   const fs::path root = fs::path(::testing::TempDir()) / "validate_root";
-  const fs::path dir = root / "tiny";
-  fs::create_directories(dir);
-  std::ofstream(dir / "scene.yaml") << "scene: tiny\ndimension: 2\ndomain: {size: [12, 16], periodic: [x]}\n"
-                                       "particles: {shape: disk, count: 60, diameter: {mean: 1.0, spread: 0.2}, seed: 5}\n"
-                                       "contact:\n  normal: {law: linear, stiffness: 2000, restitution: 0.1}\n"
-                                       "  tangential: {law: history, friction: 0.4}\n"
-                                       "walls:\n  - {type: glued, side: bottom, thickness: 2.0}\n"
-                                       "  - {type: glued, side: top, thickness: 2.0, pressure: 1.0}\n"
-                                       "drive: {mean_shear_rate: 0.2}\n"
-                                       "time: {dt_over_tc: 0.02, duration: 8}\noutput: {every: 0.5}\n";
   // 60 grains for 5 time units scatter by about 0.25 about the law; the regime says so.
-  std::ofstream(dir / "golden.yaml") << "regime: tiny\nlaw_max_scatter: 0.5\nsizes:\n  ci: {scene: scene.yaml, seeds: [5, 6]}\n"
-                                        "analysis: {from: 3, axes: z, width: 1.0, blocks: 4, resamples: 20}\n";
-  fs::remove(dir / "tolerances.yaml");
-  fs::remove(dir / "reference.json");
+  const fs::path dir = test::tiny_regime(root, "law_max_scatter: 0.5\n");
   const std::string work = (root / "work").string();
   regen_golden(load_golden(dir.string()), "ci", work, nullptr);
 
