@@ -10,4 +10,10 @@ struct EmbeddedScene {
   std::string text;  // the YAML text
 };
 const std::vector<EmbeddedScene>& embedded_scenes();
+// The text of the embedded scene `name`, "" when there is none.
+inline std::string embedded_scene_text(const std::string& name) {
+  for (const EmbeddedScene& e : embedded_scenes())
+    if (e.name == name) return e.text;
+  return "";
+}
 }  // namespace demcheck

@@ -21,15 +21,9 @@ using namespace demcheck;
 
 namespace {
 
-std::string embedded(const std::string& name) {
-  for (const auto& e : embedded_scenes())
-    if (e.name == name) return e.text;
-  return "";
-}
-
 // Runs an embedded scene for `duration` with a frame every `every`, contacts on, into `path`.
 void run_short(const std::string& name, double duration, double every, const std::string& path) {
-  Scene sc = load_scene_text(embedded(name), "embedded:" + name);
+  Scene sc = load_scene_text(embedded_scene_text(name), "embedded:" + name);
   sc.duration = duration;
   sc.steps = 0;
   sc.output_every = every;

@@ -15,12 +15,6 @@ using namespace demcheck;
 
 namespace {
 
-std::string embedded(const std::string& name) {
-  for (const auto& e : embedded_scenes())
-    if (e.name == name) return e.text;
-  return "";
-}
-
 const char* kCell = R"(
 scene: restart-cell
 dimension: 2
@@ -75,7 +69,7 @@ TEST(Restart, SplitRunIsBitIdenticalToOneRun) {
     std::string text;
     std::int64_t n;
   };
-  for (const Case& c : {Case{"Lees-Edwards shear", embedded("default"), 1500}, Case{"shear cell", kCell, 1500}}) {
+  for (const Case& c : {Case{"Lees-Edwards shear", embedded_scene_text("default"), 1500}, Case{"shear cell", kCell, 1500}}) {
     // Unique per process: another build's suite may run at the same time in the same /tmp.
     const std::string ckpt = dir + "/restart_" + std::to_string(getpid()) + ".ckpt.h5";
     const Snapshot whole = run_to(c.text, 2 * c.n, "", "");
@@ -92,5 +86,5 @@ TEST(Restart, SplitRunIsBitIdenticalToOneRun) {
 TEST(Restart, CheckpointOfAnotherSceneIsRefused) {
   const std::string ckpt = ::testing::TempDir() + "/other_" + std::to_string(getpid()) + ".ckpt.h5";
   run_to(kCell, 20, "", ckpt);
-  EXPECT_THROW(run_to(embedded("default"), 40, ckpt, ""), SceneError);
+  EXPECT_THROW(run_to(embedded_scene_text("default"), 40, ckpt, ""), SceneError);
 }

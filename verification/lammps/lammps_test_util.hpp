@@ -11,6 +11,8 @@
 
 #include "core/scene/scene.hpp"
 
+#include "core/lammps/compare.hpp"
+
 namespace demcheck::testing_lammps {
 
 constexpr const char* kLmp = "/usr/bin/lmp";
@@ -47,5 +49,14 @@ inline std::string slurp(const std::string& path) {
 }
 
 inline Scene scene(const std::string& yaml) { return load_scene_text(yaml, "test.yaml"); }
+
+// The report row whose quantity starts with `prefix` (a test failure when there is none).
+inline const CrosscheckRow& find_row(const CrosscheckReport& r, const std::string& prefix) {
+  for (const CrosscheckRow& row : r.rows)
+    if (row.quantity.rfind(prefix, 0) == 0) return row;
+  ADD_FAILURE() << "no row " << prefix << "\n" << r.table();
+  static CrosscheckRow none;
+  return none;
+}
 
 }  // namespace demcheck::testing_lammps

@@ -16,14 +16,6 @@ namespace {
 
 using namespace testing_lammps;
 
-const CrosscheckRow& find_row(const CrosscheckReport& r, const std::string& prefix) {
-  for (const CrosscheckRow& row : r.rows)
-    if (row.quantity.rfind(prefix, 0) == 0) return row;
-  ADD_FAILURE() << "no row " << prefix << "\n" << r.table();
-  static CrosscheckRow none;
-  return none;
-}
-
 CrosscheckReport run(const std::string& yaml, const ScratchDir& dir, std::int64_t check_step = 0) {
   CrosscheckOptions o;
   o.dir = dir.str();

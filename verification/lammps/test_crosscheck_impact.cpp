@@ -18,14 +18,6 @@ namespace {
 
 using namespace testing_lammps;
 
-const CrosscheckRow& find_row(const CrosscheckReport& r, const std::string& prefix) {
-  for (const CrosscheckRow& row : r.rows)
-    if (row.quantity.rfind(prefix, 0) == 0) return row;
-  ADD_FAILURE() << "no row " << prefix << "\n" << r.table();
-  static CrosscheckRow none;
-  return none;
-}
-
 double rel(const CrosscheckRow& r) { return r.difference / std::max(std::fabs(r.core), 1e-300); }
 
 CrosscheckReport run(const std::string& yaml, const ScratchDir& dir,
