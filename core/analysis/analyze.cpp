@@ -201,12 +201,16 @@ AnalyzeResult analyze(const AnalyzeOptions& opt) {
       CoarseGrainer sum(cgo);
       for (std::size_t k = 0; k < nblocks; ++k)
         if (count[k] > 0) sum.merge(blocks[k], count[k]);
-      const double ck = fit_c_mu(local_rheology(sum.fields(), opt.rheology)).c_mu;
-      if (std::isfinite(ck)) c.push_back(ck);
+      res.resample_sums.push_back(cmu_sums(local_rheology(sum.fields(), opt.rheology)));
+      const CmuSums& rs = res.resample_sums.back();
+      if (rs.n > 0 && rs.s_pe > 0) c.push_back(rs.s_mu / rs.s_pe);
     }
     res.fit.n_resamples_used = c.size();
     if (c.size() < 2) {
       res.fit.ci_note = "fewer than 2 resamples held closed points";
+    } else if (!std::isfinite(res.fit.c_mu)) {
+      // The resamples are still kept (resample_sums): pooled with other simulations they count.
+      res.fit.ci_note = "no closed cell in the fields averaged over all frames: no estimate, so no interval";
     } else {
       res.fit.ci_lo = percentile(c, 0.5 * (1 - opt.bootstrap.level));
       res.fit.ci_hi = percentile(c, 0.5 * (1 + opt.bootstrap.level));

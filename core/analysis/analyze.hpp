@@ -51,6 +51,10 @@ struct AnalyzeResult {
   LocalRheology rheology;                // of `fields`
   std::vector<LocalRheology> blocks;     // one per time block
   CmuFit fit;
+  // The closed-point sums of every bootstrap resample, in draw order (seed opt.bootstrap.seed):
+  // simulations analysed with the same seed and block count can be pooled resample by resample
+  // (core/sweep/sweep_collect.cpp), which is a bootstrap over joint time blocks.
+  std::vector<CmuSums> resample_sums;
   YieldMetrics yield;
   CollapseMetrics collapse;
   std::vector<Bin> mu_vs_pe, mu_vs_i, mu_vs_i_nu, mu_vs_k;  // log bins of mu over the closed cells

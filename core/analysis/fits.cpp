@@ -10,26 +10,8 @@
 namespace demcheck {
 namespace {
 
-// Closed-point sums of one block: S_mu = sum mu sqrt(Pe), S_pe = sum Pe, plus what the scatter needs.
-struct BlockSums {
-  double s_mu = 0, s_pe = 0;
-  std::size_t n = 0, n_valid = 0;
-};
-
 bool usable(const LocalRheology& r, std::size_t k) {
   return r.closed[k] && std::isfinite(r.mu[k]) && std::isfinite(r.pe[k]) && r.pe[k] >= 0;
-}
-
-BlockSums block_sums(const LocalRheology& r) {
-  BlockSums s;
-  for (std::size_t k = 0; k < r.size(); ++k) {
-    if (r.valid[k]) ++s.n_valid;
-    if (!usable(r, k)) continue;
-    s.s_mu += r.mu[k] * std::sqrt(r.pe[k]);
-    s.s_pe += r.pe[k];
-    ++s.n;
-  }
-  return s;
 }
 
 nlohmann::json num(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
@@ -73,6 +55,18 @@ double percentile(std::vector<double> v, double p) {
   return v[i] + (h - double(i)) * (v[i + 1] - v[i]);
 }
 
+CmuSums cmu_sums(const LocalRheology& r) {
+  CmuSums s;
+  for (std::size_t k = 0; k < r.size(); ++k) {
+    if (r.valid[k]) ++s.n_valid;
+    if (!usable(r, k)) continue;
+    s.s_mu += r.mu[k] * std::sqrt(r.pe[k]);
+    s.s_pe += r.pe[k];
+    ++s.n;
+  }
+  return s;
+}
+
 // c_mu = sum_k mu_k sqrt(Pe_k) / sum_k Pe_k over closed points (physics.md §5.5 [CHOICE]).
 CmuFit fit_c_mu(const LocalRheology& r) {
   CmuFit f = fit_c_mu(std::vector<LocalRheology>{r}, BootstrapOptions{});
@@ -91,10 +85,10 @@ CmuFit fit_c_mu(const std::vector<LocalRheology>& blocks, const BootstrapOptions
   f.seed = opt.seed;
   f.n_blocks = blocks.size();
   f.n_resamples = opt.resamples;
-  std::vector<BlockSums> sums;
+  std::vector<CmuSums> sums;
   double s_mu = 0, s_pe = 0;
   for (const LocalRheology& r : blocks) {
-    sums.push_back(block_sums(r));
+    sums.push_back(cmu_sums(r));
     s_mu += sums.back().s_mu;
     s_pe += sums.back().s_pe;
     f.n_closed += sums.back().n;
@@ -117,7 +111,7 @@ CmuFit fit_c_mu(const std::vector<LocalRheology>& blocks, const BootstrapOptions
   for (std::size_t b = 0; b < opt.resamples; ++b) {
     double num = 0, den = 0;
     for (std::size_t i = 0; i < blocks.size(); ++i) {
-      const BlockSums& s = sums[bootstrap_index(rng, blocks.size())];
+      const CmuSums& s = sums[bootstrap_index(rng, blocks.size())];
       num += s.s_mu;
       den += s.s_pe;
     }

@@ -40,6 +40,14 @@ struct CmuFit {
 };
 
 // Least-squares slope through the origin of mu against sqrt(Pe) over closed points; no interval.
+// Closed-point sums behind the fit: c_mu = s_mu / s_pe with s_mu = sum mu sqrt(Pe), s_pe = sum Pe
+// over the usable closed points (finite mu, Pe >= 0); n of them, n_valid valid points seen.
+struct CmuSums {
+  double s_mu = 0, s_pe = 0;
+  std::size_t n = 0, n_valid = 0;
+};
+CmuSums cmu_sums(const LocalRheology& r);
+
 CmuFit fit_c_mu(const LocalRheology& r);
 // Same over all blocks pooled, plus the bootstrap interval over time blocks (one LocalRheology per
 // block, fields averaged over that block's frames). Fewer than 2 blocks: NaN interval + ci_note.

@@ -43,6 +43,24 @@ bool finite(double x) { return std::isfinite(x); }
 std::size_t LocalRheology::count_valid() const { return std::size_t(std::count(valid.begin(), valid.end(), true)); }
 std::size_t LocalRheology::count_closed() const { return std::size_t(std::count(closed.begin(), closed.end(), true)); }
 
+void append(LocalRheology& into, const LocalRheology& more) {
+  if (into.size() == 0) {
+    into = more;
+    return;
+  }
+  if (into.dimension != more.dimension || into.options.closed_pe != more.options.closed_pe ||
+      into.options.closed_m != more.options.closed_m)
+    throw std::invalid_argument("cannot pool local rheology of different dimensions or closed-point thresholds");
+  auto cat = [](auto& a, const auto& b) { a.insert(a.end(), b.begin(), b.end()); };
+  cat(into.phi, more.phi), cat(into.gdot, more.gdot), cat(into.mu, more.mu), cat(into.pe, more.pe);
+  cat(into.m, more.m), cat(into.inertial, more.inertial), cat(into.viscous, more.viscous);
+  cat(into.viscoinertial, more.viscoinertial), cat(into.stokes, more.stokes);
+  cat(into.mean_free_path, more.mean_free_path), cat(into.pressure, more.pressure);
+  cat(into.pxx_over_pzz, more.pxx_over_pzz), cat(into.pxx_over_pzz_minus_cY, more.pxx_over_pzz_minus_cY);
+  cat(into.fluidity, more.fluidity), cat(into.tau_ratio, more.tau_ratio);
+  cat(into.pressure_ratio, more.pressure_ratio), cat(into.valid, more.valid), cat(into.closed, more.closed);
+}
+
 // mu = max_{i,j} |P_i - P_j| / |P_i + P_j| [PAPER, "General rheology relation"], P_i the principal
 // values of the symmetrised P^c. With all P_i > 0 this is (P_max - P_min)/(P_max + P_min). A pair of
 // two exactly zero values (0/0) is skipped; a pair summing to zero otherwise gives +inf; a zero

@@ -65,6 +65,10 @@ double mean_free_path(double phi, double diameter, int dimension);
 
 LocalRheology local_rheology(const Fields& f, const RheologyOptions& opt = {});
 
+// Appends the cells of `more` to `into` (several simulations pooled as one point set). Throws
+// std::invalid_argument when the dimension or the closed-point thresholds differ.
+void append(LocalRheology& into, const LocalRheology& more);
+
 // Cells of several LocalRheology (time blocks, simulations) one after another; the scalars and
 // options are those of the first (they must agree: throws std::invalid_argument otherwise).
 LocalRheology concatenate(const std::vector<LocalRheology>& parts);

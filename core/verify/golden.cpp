@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 #include <yaml-cpp/yaml.h>
 
+#include "core/analysis/analysis_yaml.hpp"
 #include "core/integrate/run.hpp"
 #include "core/io/io_error.hpp"
 #include "core/util/atomic_file.hpp"
@@ -76,18 +77,8 @@ GoldenRegime load_golden(const std::string& dir) {
     g.sizes[k] = gs;
   }
   if (!g.sizes.count("ci")) throw sizes.error_here("a 'ci' size is required");
-  if (auto a = root.optional_map("analysis")) {
-    AnalyzeOptions& o = g.analysis;
-    o.t_from = a->optional<double>("from", o.t_from);
-    o.t_to = a->optional<double>("to", o.t_to);
-    const std::string axes = a->optional<std::string>("axes", "z");
-    o.axes = {axes.find('x') != std::string::npos, axes.find('y') != std::string::npos,
-              axes.find('z') != std::string::npos};
-    if (a->has("width")) o.width = {a->positive<double>("width")};
-    if (a->has("spacing")) o.spacing = {a->positive<double>("spacing")};
-    o.blocks = std::size_t(a->positive_or<std::int64_t>("blocks", std::int64_t(o.blocks)));
-    o.bootstrap.resamples = std::size_t(a->positive_or<std::int64_t>("resamples", 200));
-  }
+  g.analysis.bootstrap.resamples = 200;
+  if (auto a = root.optional_map("analysis")) read_analysis_options(*a, g.analysis);
   root.finish();
   return g;
 }

@@ -1,0 +1,23 @@
+// SPDX-License-Identifier: MIT
+#include "core/analysis/analysis_yaml.hpp"
+
+namespace demcheck {
+
+void read_analysis_options(const MapReader& a, AnalyzeOptions& o) {
+  o.t_from = a.optional<double>("from", o.t_from);
+  o.t_to = a.optional<double>("to", o.t_to);
+  if (a.has("axes")) {
+    const std::string axes = a.choice("axes", {"z", "x", "xz", "xy", "yz", "xyz"});
+    o.axes = {axes.find('x') != std::string::npos, axes.find('y') != std::string::npos,
+              axes.find('z') != std::string::npos};
+  }
+  if (a.has("width")) o.width = {a.positive<double>("width")};
+  if (a.has("spacing")) o.spacing = {a.positive<double>("spacing")};
+  o.blocks = std::size_t(a.positive_or<std::int64_t>("blocks", std::int64_t(o.blocks)));
+  o.bootstrap.resamples = std::size_t(a.positive_or<std::int64_t>("resamples", std::int64_t(o.bootstrap.resamples)));
+  // Yield-metric binning (docs/summary_keys.md): coarser for small data sets.
+  o.yield.nbins = std::size_t(a.positive_or<std::int64_t>("yield_bins", std::int64_t(o.yield.nbins)));
+  o.yield.min_count = std::size_t(a.positive_or<std::int64_t>("yield_min_count", std::int64_t(o.yield.min_count)));
+}
+
+}  // namespace demcheck
