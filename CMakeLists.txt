@@ -33,6 +33,12 @@ endif()
 find_package(CLI11 CONFIG REQUIRED)
 find_package(fmt REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+# MPI is optional: with it (Debian libopenmpi-dev), `mpirun -np N demcheck sweep` spreads a sweep's
+# members over the ranks; without it, sweeps run as local processes only.
+option(DEMCHECK_MPI "build the MPI sweep scheduler when MPI is found" ON)
+if(DEMCHECK_MPI)
+  find_package(MPI COMPONENTS C QUIET)
+endif()
 
 # Provenance baked into every output: git revision, compiler and flags.
 execute_process(COMMAND git describe --always --dirty --abbrev=12

@@ -7,7 +7,7 @@ ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 BUILD="${DEMCHECK_BUILD_DIR:-$ROOT/build}"
 PACKAGES=(cmake g++ make git libeigen3-dev libhdf5-dev hdf5-tools libyaml-cpp-dev libcli11-dev libfmt-dev
           nlohmann-json3-dev libgtest-dev libgmock-dev libbenchmark-dev libbenchmark-tools
-          python3-h5py python3-numpy python3-scipy python3-matplotlib lammps valgrind)
+          python3-h5py python3-numpy python3-scipy python3-matplotlib lammps libopenmpi-dev valgrind)
 missing=()
 for p in "${PACKAGES[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
