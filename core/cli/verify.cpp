@@ -10,6 +10,7 @@
 #include "core/util/atomic_file.hpp"
 #include "core/util/provenance.hpp"
 #include "core/verify/analytic_suite.hpp"
+#include "core/verify/stability_map.hpp"
 #include "core/verify/work_precision.hpp"
 
 namespace demcheck {
@@ -87,6 +88,46 @@ int cmd_work_precision(const std::string& json_path) {
   fmt::print("\nLAMMPS columns: Debian lmp 29 Sep 2021 on the same impact (lammps.md); its Hertz is pair granular "
              "tsuji, whose exact e is 0.928355, not this core's LIGGGHTS Hertz: compare orders, not values.\n");
   if (!json_path.empty()) write_file_atomically(json_path, j.dump(2) + "\n");
+  return 0;
+}
+
+nlohmann::json stability_map_json(const StabilityMap& m) {
+  auto num = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
+  nlohmann::json j = {{"dt_over_tc", m.dt_over_tc}, {"stiffness", m.stiffness}, {"restitution", m.restitution},
+                      {"tolerance", m.tolerance}, {"cells", nlohmann::json::array()}};
+  for (const StabilityCell& c : m.cells)
+    j["cells"].push_back({{"dt_over_tc", c.dt_over_tc}, {"stiffness", c.stiffness}, {"restitution", c.restitution},
+                          {"status", c.status}, {"error", num(c.error)}, {"e_error", num(c.e_error)},
+                          {"tc_error", num(c.tc_error)}, {"dt_omega", c.dt_omega}, {"pack_steps", c.pack_steps},
+                          {"wall_seconds", c.wall_seconds}, {"detail", c.detail}});
+  return j;
+}
+
+int cmd_stability_map(const std::string& json_path) {
+  const StabilityMap m = stability_map(kStabilityMapDt, kStabilityMapStiffness, kStabilityMapRestitution);
+  fmt::print("stability map: binary impact (accuracy, tolerance {} relative on e and t_c) and a sheared 2D pack of "
+             "300 disks (stability), linear law, dt set past the run-time guard dt*omega <= 0.5\n",
+             m.tolerance);
+  for (double e : m.restitution) {
+    fmt::print("\ne = {}   {:>10}", e, "k \\ dt/t_c");
+    for (double dt : m.dt_over_tc) fmt::print(" {:>10g}", dt);
+    fmt::print("\n");
+    for (double k : m.stiffness) {
+      fmt::print("         {:>10g}", k);
+      for (const StabilityCell& c : m.cells)
+        if (c.restitution == e && c.stiffness == k) fmt::print(" {:>10}", c.status);
+      fmt::print("\n");
+    }
+  }
+  std::size_t n_stable = 0, n_inacc = 0, n_unst = 0;
+  for (const StabilityCell& c : m.cells)
+    (c.status == "stable" ? n_stable : c.status == "inaccurate" ? n_inacc : n_unst) += 1;
+  fmt::print("\n{} cells: {} stable, {} inaccurate, {} unstable\n", m.cells.size(), n_stable, n_inacc, n_unst);
+  if (!json_path.empty()) {
+    nlohmann::json j = stability_map_json(m);
+    j["provenance"] = provenance();
+    write_file_atomically(json_path, j.dump(2) + "\n");
+  }
   return 0;
 }
 

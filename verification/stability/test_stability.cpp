@@ -8,6 +8,7 @@
 #include "core/integrate/run.hpp"
 #include "core/scene/scene.hpp"
 #include "core/verify/cases.hpp"
+#include "core/verify/stability_map.hpp"
 
 using namespace demcheck;
 
@@ -124,5 +125,34 @@ TEST(Stability, NonFiniteStateNamesTheParticle) {
   } catch (const StabilityError& e) {
     EXPECT_NE(std::string(e.what()).find("particle 17"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("non-finite"), std::string::npos) << e.what();
+  }
+}
+
+// The stability map's classes, each from a real run (core/verify/stability_map.hpp): well inside
+// the guard the impact is accurate to the work-precision table's figures (2e-4 at t_c/dt = 100,
+// under the 1 % tolerance); at dt/t_c = 0.2 the e error of a heavily damped pair is above 1 %;
+// past the undamped Verlet limit (dt omega = 2 at dt/t_c ~ 0.52 for e = 0.1) the pack blows up.
+TEST(StabilityMap, CellsAreStableInaccurateAndUnstableWhereTheNumbersSay) {
+  const StabilityCell fine = stability_cell(0.01, 1e5, 0.5, 0.01);
+  EXPECT_EQ(fine.status, "stable") << fine.detail;
+  EXPECT_LT(fine.error, 1e-3) << fine.detail;
+  EXPECT_EQ(fine.pack_steps, 4000);
+  const StabilityCell coarse = stability_cell(0.2, 1e5, 0.1, 0.01);
+  EXPECT_NE(coarse.status, "stable") << coarse.detail;
+  EXPECT_GT(coarse.dt_omega, kStabilityLimit) << "past the guard the run-time check would refuse";
+  const StabilityCell wild = stability_cell(0.6, 1e3, 0.1, 0.01);
+  EXPECT_EQ(wild.status, "unstable") << wild.detail;
+  EXPECT_LT(wild.pack_steps, 4000) << "it stopped before the end";
+  EXPECT_NE(wild.detail.find("stopped at step"), std::string::npos) << wild.detail;
+  // Classification is consistent with the numbers it reports.
+  const StabilityMap m = stability_map({0.02, 0.1}, {1e3}, {0.5, 0.9}, 0.01);
+  ASSERT_EQ(m.cells.size(), 4u);
+  for (const StabilityCell& c : m.cells) {
+    if (c.status == "stable") {
+      EXPECT_LE(c.error, m.tolerance) << c.detail;
+    }
+    if (c.status == "inaccurate") {
+      EXPECT_GT(c.error, m.tolerance) << c.detail;
+    }
   }
 }
