@@ -8,6 +8,9 @@
 #include "core/cli/analyze.hpp"
 #include "core/cli/crosscheck.hpp"
 #include "core/cli/golden.hpp"
+#include "core/cli/main_job.hpp"
+#include "core/cli/report.hpp"
+#include "core/cli/sweep.hpp"
 #include "core/cli/validate.hpp"
 #include "core/cli/verify.hpp"
 #include "core/integrate/run.hpp"
@@ -107,6 +110,8 @@ int main(int argc, char** argv) {
   verify->add_flag("--list", verify_list, "list the cases without running them");
   bool verify_wp = false;
   verify->add_flag("--work-precision", verify_wp, "print the error-against-run-time table (t_c/dt = 10..500) instead");
+  bool verify_sm = false;
+  verify->add_flag("--stability-map", verify_sm, "print the stability map over dt/t_c, stiffness and e instead");
 
   AnalyzeCommand analyze_cmd;
   auto* analyze = add_analyze_command(app, analyze_cmd);
@@ -116,6 +121,10 @@ int main(int argc, char** argv) {
   auto* validate = add_validate_command(app, validate_cmd);
   GoldenCommand golden_cmd;
   auto* golden = add_golden_command(app, golden_cmd);
+  ReportCommand report_cmd;
+  auto* report = add_report_command(app, report_cmd);
+  SweepCommand sweep_cmd;
+  auto* sweep = add_sweep_command(app, sweep_cmd);
 
   auto* scenes = app.add_subcommand("scenes", "list the embedded scenes");
   std::string show_name;
@@ -134,9 +143,14 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (*run) return cmd_run(scene_path, run_flags);
-    if (*verify) return verify_wp ? cmd_work_precision(verify_json) : cmd_verify(verify_filter, verify_json, verify_list);
+    if (*verify) {
+      if (verify_sm) return cmd_stability_map(verify_json);
+      return verify_wp ? cmd_work_precision(verify_json) : cmd_verify(verify_filter, verify_json, verify_list);
+    }
     if (*analyze) return cmd_analyze(analyze_cmd);
     if (*golden) return cmd_golden(golden_cmd);
+    if (*sweep) return cmd_sweep(sweep_cmd);
+    if (*report) return cmd_report(report_cmd);
     if (*validate) return cmd_validate(validate_cmd);
     if (*crosscheck) return cmd_crosscheck(crosscheck_cmd);
     if (*check) {
@@ -160,13 +174,8 @@ int main(int argc, char** argv) {
       fmt::print(stderr, "demcheck: no embedded scene '{}'\n", show_name);
       return 2;
     }
-    // No subcommand: the main job -- the embedded default scene, then the analytic suite.
-    fmt::print("demcheck: the main job: the embedded default scene, then the analytic contact suite "
-               "(demcheck --help lists the commands)\n\n");
-    const int run_rc = cmd_run("embedded:default", RunFlags{});
-    fmt::print("\nanalytic contact suite (also: demcheck verify), results in verify.json:\n");
-    const int verify_rc = cmd_verify("", "verify.json", false);
-    return run_rc != 0 ? run_rc : verify_rc;
+    // No subcommand: the main job (sweep, analytic suite, stability map, report).
+    return cmd_main_job();
   } catch (const InputError& e) {
     fmt::print(stderr, "demcheck: {}\n", e.what());
     return 2;
