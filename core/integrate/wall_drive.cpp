@@ -5,7 +5,8 @@ namespace demcheck {
 
 void kick_walls(System& s, double half_dt) {
   for (RigidGroup& g : s.groups)
-    if (g.pressure > 0) g.velocity.z() += half_dt * (g.force.z() - g.side * g.pressure * g.area) / g.mass;
+    if (g.pressure > 0)
+      g.velocity.z() += half_dt * (g.force.z() - g.side * g.pressure * g.area - g.damping * g.velocity.z()) / g.mass;
 }
 
 void apply_shear_drive(System& s) {

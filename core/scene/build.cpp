@@ -106,6 +106,7 @@ void add_particles(const Scene& sc, System& s) {
     rg.velocity = w.velocity;
     rg.pressure = w.pressure;
     rg.mass = w.mass;
+    rg.damping = w.damping;
     rg.side = w.side == "bottom" ? -1 : +1;
     rg.area = s.box.length.x() * s.box.length.y();  // 2D: Lx times the slab (sphere-equivalent stress)
     s.groups.push_back(rg);

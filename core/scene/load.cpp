@@ -165,6 +165,8 @@ void load_walls(const MapReader& root, Scene& sc) {
       ws.pressure = w.positive_or<double>("pressure", 0.0);
       ws.mass = w.positive_or<double>("mass", 0.0);
       if (ws.mass > 0 && ws.pressure == 0) throw w.error("mass", "a wall mass only matters with 'pressure'");
+      ws.damping = w.nonnegative_or<double>("damping", 0.0);
+      if (ws.damping > 0 && ws.pressure == 0) throw w.error("damping", "a wall damping only matters with 'pressure'");
       if (ws.pressure > 0 && w.has("velocity") && ws.velocity.z() != 0)
         throw w.error("velocity", "a pressure-controlled wall moves in z by itself; give no z velocity");
     }

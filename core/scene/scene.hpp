@@ -66,6 +66,7 @@ struct WallSpec {
   double thickness = 3.0;            // glued: band thickness
   double pressure = 0.0;             // glued: > 0 holds the wall at this confining stress (z free)
   double mass = 0.0;                 // glued + pressure: inertia of the wall (0: its grains' mass)
+  double damping = 0.0;              // glued + pressure: viscous damping c of its z motion (force/velocity)
 };
 
 struct Scene {

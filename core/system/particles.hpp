@@ -48,13 +48,16 @@ struct Particles {
 
 // A rigid group of glued particles (a rough wall): moves with a prescribed velocity; the contact
 // force on it is summed every step so a controller can use it (core/integrate/wall_drive.hpp):
-// with a target `pressure` its z velocity follows  mass dv_z/dt = F_z - side * pressure * area,
-// the confining stress pushing it towards the grains (side +1: a top wall, -1: a bottom wall).
+// with a target `pressure` its z velocity follows
+//   mass dv_z/dt = F_z - side * pressure * area - damping * v_z,
+// the confining stress pushing it towards the grains (side +1: a top wall, -1: a bottom wall) and
+// an optional viscous damping that caps the speed at which it can land: pressure * area / damping.
 struct RigidGroup {
   Vec3 velocity = Vec3::Zero();
   Vec3 force = Vec3::Zero();       // sum of contact forces on its particles, this step
   double pressure = 0.0;           // > 0: z is pressure-controlled; 0: prescribed velocity
   double mass = 0.0;               // inertia of the controlled z motion
+  double damping = 0.0;            // viscous damping of the controlled z motion [force / velocity]
   double area = 0.0;               // area the pressure acts on (Lx Ly; 2D: Lx times the slab)
   int side = 0;                    // +1 top, -1 bottom, 0 neither
   double z = 0.0;                  // reference height (centre of mass of its grains), advanced with v_z

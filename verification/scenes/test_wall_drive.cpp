@@ -3,6 +3,8 @@
 // pressure and a constant mean shear rate between two glued walls.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "core/integrate/verlet.hpp"
 #include "core/integrate/wall_drive.hpp"
 #include "core/scene/build.hpp"
@@ -58,6 +60,31 @@ TEST(WallDrive, PressureWallFallsFreelyUnderPA) {
   EXPECT_EQ(s.groups[0].velocity.z(), 0.0);  // the bottom wall has no pressure: it stays put
 }
 
+// With damping c the half kicks are v <- v + h (-P A - c v) / M (h = dt/2, explicit), so after 2n
+// half kicks from rest v = v_inf (1 - (1 - h c/M)^(2n)) exactly, v_inf = -P A / c: the landing
+// speed is capped at P A / c. The tolerance is round-off (1e-12). The continuous solution
+// v_inf (1 - exp(-gamma t)), gamma = c/M: per step (1 - h gamma)^2 = exp(-gamma dt - (gamma dt)^2/4 ...),
+// so after gamma t = 3.3 with gamma dt = 0.008 the exponent is off by gamma t gamma dt / 4 = 7e-3 and
+// v by e^(-3.3) 7e-3 = 3e-4 of v_inf: tolerance 1e-3.
+TEST(WallDrive, DampedPressureWallApproachesTheTerminalSpeedPAOverC) {
+  const std::string text =
+      cell(", pressure: 2.5, damping: 300", "", ", packing: {method: random, region: {lo: [0, 3], hi: [20, 9]}}");
+  System s = build_system(load_scene_text(text, "cell"));
+  const RigidGroup& top = s.groups[1];
+  ASSERT_DOUBLE_EQ(top.damping, 300.0);
+  const double area = s.box.length.x() * s.box.length.y(), v_inf = -2.5 * area / 300.0;
+  const double h = s.dt / 2, q = 1 - h * 300.0 / top.mass;
+  VelocityVerlet vv(s);
+  vv.setup();
+  const int n = 400;
+  for (int k = 0; k < n; ++k) vv.step();
+  ASSERT_GT(com_z(s, 1) - 3.0, 9.0 + 1.0) << "the wall reached the grains";
+  EXPECT_NEAR(s.groups[1].velocity.z(), v_inf * (1 - std::pow(q, 2 * n)), 1e-12 * std::fabs(v_inf));
+  const double t = n * s.dt, gamma = 300.0 / top.mass;
+  ASSERT_GT(gamma * t, 3.0) << "the test should reach the terminal speed";
+  EXPECT_NEAR(s.groups[1].velocity.z(), v_inf * (1 - std::exp(-gamma * t)), 1e-3 * std::fabs(v_inf));
+}
+
 // The drive holds the mean shear rate: v_x = -/+ gdot H / 2 with H the gap between the walls'
 // centres of mass, at every step as H changes (1e-12: H recomputed from the grains here).
 TEST(WallDrive, MeanShearRateFollowsTheGap) {
@@ -97,6 +124,7 @@ TEST(WallDrive, BadSettingsAreRefused) {
   };
   refused(cell(", velocity: [1.0, 0]", "drive: {mean_shear_rate: 0.2}\n"), "mean_shear_rate");
   refused(cell(", mass: 3.0", ""), "mass");
+  refused(cell(", damping: 3.0", ""), "damping");
   refused(cell(", pressure: 1.0, velocity: [0, 0.5]", ""), "velocity");
   refused("scene: c\ndimension: 2\ndomain: {size: [20, 40], periodic: [x]}\n"
           "particles: {shape: disk, count: 10, diameter: {mean: 1.0}}\n"
