@@ -27,11 +27,7 @@ Scene load(const std::string& path_or_embedded) {
   const std::string prefix = "embedded:";
   if (path_or_embedded.rfind(prefix, 0) == 0) {
     const std::string name = path_or_embedded.substr(prefix.size());
-    for (const auto& e : embedded_scenes())
-      if (e.name == name) return load_scene_text(e.text, path_or_embedded);
-    std::string known;
-    for (const auto& e : embedded_scenes()) known += (known.empty() ? "" : ", ") + e.name;
-    throw InputError(path_or_embedded, 0, 0, "", "no embedded scene of that name (known: " + known + ")");
+    return load_scene_text(embedded_text(embedded_scenes(), name, "scene"), path_or_embedded);
   }
   return load_scene_file(path_or_embedded);
 }
@@ -126,9 +122,9 @@ int main(int argc, char** argv) {
   SweepCommand sweep_cmd;
   auto* sweep = add_sweep_command(app, sweep_cmd);
 
-  auto* scenes = app.add_subcommand("scenes", "list the embedded scenes");
+  auto* scenes = app.add_subcommand("scenes", "list the embedded scenes and sweeps");
   std::string show_name;
-  auto* show = app.add_subcommand("show", "print an embedded scene's YAML");
+  auto* show = app.add_subcommand("show", "print an embedded scene's or sweep's YAML");
   show->add_option("name", show_name, "embedded scene name")->required();
 
   try {
@@ -163,15 +159,17 @@ int main(int argc, char** argv) {
     }
     if (*scenes) {
       for (const auto& e : embedded_scenes()) fmt::print("embedded:{}\n", e.name);
+      for (const auto& e : embedded_sweeps()) fmt::print("embedded:{}   (a sweep: demcheck sweep embedded:{})\n", e.name, e.name);
       return 0;
     }
     if (*show) {
-      for (const auto& e : embedded_scenes())
-        if (e.name == show_name) {
-          fmt::print("{}", e.text);
-          return 0;
-        }
-      fmt::print(stderr, "demcheck: no embedded scene '{}'\n", show_name);
+      for (const auto* list : {&embedded_scenes(), &embedded_sweeps()})
+        for (const auto& e : *list)
+          if (e.name == show_name) {
+            fmt::print("{}", e.text);
+            return 0;
+          }
+      fmt::print(stderr, "demcheck: no embedded scene or sweep '{}' (demcheck scenes lists them)\n", show_name);
       return 2;
     }
     // No subcommand: the main job (sweep, analytic suite, stability map, report).

@@ -93,6 +93,11 @@ MuIFit fit_mu_of_i(const std::vector<double>& i, const std::vector<double>& mu) 
     if (std::isfinite(i[k]) && std::isfinite(mu[k])) p.emplace_back(i[k], mu[k]), si += i[k], sm += mu[k];
   f.n = p.size();
   if (f.n < 2) return f;
+  // A line through members at (nearly) one I says nothing about I -> 0 (e.g. a sweep over
+  // friction at fixed I): no intercept unless the members span a factor 2 in I.
+  double lo = p[0].first, hi = p[0].first;
+  for (const auto& [x, y] : p) lo = std::min(lo, x), hi = std::max(hi, x);
+  if (!(lo > 0 && hi >= 2 * lo)) return f;
   const double ib = si / double(f.n), mb = sm / double(f.n);
   double sxx = 0, sxy = 0;
   for (const auto& [x, y] : p) sxx += (x - ib) * (x - ib), sxy += (x - ib) * (y - mb);

@@ -15,7 +15,8 @@
 
 namespace demcheck {
 
-// Straight line mu = mu_s + slope I through the members' bulk (I, mu), least squares.
+// Straight line mu = mu_s + slope I through the members' bulk (I, mu), least squares; NaN unless
+// the members' I span at least a factor 2.
 struct MuIFit {
   double mu_s = kFitNaN, slope = kFitNaN, mu_s_stderr = kFitNaN;  // stderr needs >= 3 members
   std::size_t n = 0;

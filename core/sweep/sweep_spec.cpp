@@ -153,11 +153,7 @@ SweepSpec load_sweep(const std::string& path_or_embedded) {
   const std::string prefix = "embedded:";
   if (path_or_embedded.rfind(prefix, 0) == 0) {
     const std::string n = path_or_embedded.substr(prefix.size());
-    for (const EmbeddedScene& e : embedded_sweeps())
-      if (e.name == n) return load_sweep_text(e.text, path_or_embedded);
-    std::string known;
-    for (const EmbeddedScene& e : embedded_sweeps()) known += (known.empty() ? "" : ", ") + e.name;
-    throw InputError(path_or_embedded, 0, 0, "", "no embedded sweep of that name (known: " + known + ")");
+    return load_sweep_text(embedded_text(embedded_sweeps(), n, "sweep"), path_or_embedded);
   }
   return load_sweep_file(path_or_embedded);
 }

@@ -117,14 +117,15 @@ TEST(SweepCollect, MuOfIFitIsExactOnALineAndGivesTheTextbookStandardError) {
   EXPECT_NEAR(exact.mu_s, 0.27, 1e-12);
   EXPECT_NEAR(exact.slope, 1.0, 1e-12);
   EXPECT_NEAR(exact.mu_s_stderr, 0.0, 1e-12);
-  // Residuals +-d at x = 0, 1, 2, 3 (pattern +, -, -, +, orthogonal to 1 and x): s^2 = 4 d^2 / 2,
-  // se(intercept) = s sqrt(1/4 + xbar^2 / Sxx) = s sqrt(1/4 + 2.25 / 5).
+  // y = x + residuals +-d at x = 1, 2, 3, 4 (pattern +, -, -, +, orthogonal to 1 and x): the fit is
+  // the line itself, s^2 = 4 d^2 / 2, se(intercept) = s sqrt(1/4 + xbar^2 / Sxx) = s sqrt(1/4 + 6.25 / 5).
   const double d = 0.01;
-  const MuIFit noisy = fit_mu_of_i({0, 1, 2, 3}, {1 + d, 2 - d, 3 - d, 4 + d});
-  EXPECT_NEAR(noisy.mu_s, 1.0, 1e-12);
+  const MuIFit noisy = fit_mu_of_i({1, 2, 3, 4}, {1 + d, 2 - d, 3 - d, 4 + d});
+  EXPECT_NEAR(noisy.mu_s, 0.0, 1e-12);
   EXPECT_NEAR(noisy.slope, 1.0, 1e-12);
-  EXPECT_NEAR(noisy.mu_s_stderr, std::sqrt(2 * d * d) * std::sqrt(0.25 + 2.25 / 5), 1e-12);
+  EXPECT_NEAR(noisy.mu_s_stderr, std::sqrt(2 * d * d) * std::sqrt(0.25 + 6.25 / 5), 1e-12);
   EXPECT_TRUE(std::isnan(fit_mu_of_i({0.1}, {0.3}).mu_s)) << "one member: no line";
+  EXPECT_TRUE(std::isnan(fit_mu_of_i({0.1, 0.11, 0.12}, {0.3, 0.4, 0.5}).mu_s)) << "members at one I: no intercept";
 }
 
 TEST(ReportData, BulkWorkPrecisionFindsTheOrderOfAResolvedErrorAndRefusesNoise) {
