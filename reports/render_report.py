@@ -154,12 +154,18 @@ def member_table(r, g, name):
 def paper_table(r, regs):
     """c_mu and the yield metrics of every regime beside the paper's values."""
     r.heading(3, "c_mu and the yield metrics against the paper")
-    headers, rows = ["quantity"], []
+    headers, rows, undetermined = ["quantity"], [], []
     for g in regs:
         headers += [f"{g.get('name')}", f"{g.get('name')} paper"]
     for label, key, pkey in PAPER_ROWS:
         if key not in ("ci_lo", "ci_hi") and not any(key in g for g in regs):
             continue  # a field this demcheck does not write
+        if key not in ("ci_lo", "ci_hi") and all(fnum(g.get(key)) is None for g in regs):
+            # Not a missing number but a result: the data never showed it (e.g. the points stay
+            # on the law down to the lowest bin). Said in words below the table, with the reason.
+            why = [n for g in regs for n in (g.get("yield_notes") or []) if str(n).startswith(key + ":")]
+            undetermined.append(f"{label} ({'; '.join(why) if why else 'not computed'})")
+            continue
         row = [text(label)]
         for g in regs:
             ci = g.get("c_mu_ci95") or [None, None]
@@ -170,6 +176,8 @@ def paper_table(r, regs):
             row += [num(v), cell]
         rows.append(row)
     r.table(Table("paper-comparison", "demcheck against the paper (— : the paper does not give it)", headers, rows))
+    if undetermined:
+        r.para("Not determined from these data: " + "; ".join(undetermined) + ".")
 
 
 def wp_section(r, d):

@@ -185,7 +185,7 @@ def regime_yield(reg, pts, names, path):
     ax = axes[1, 0]
     if scatter_members(ax, pts, pts.phi, pts.mu, names) == 0:
         empty_note(ax, "no finite phi")
-    ax.set(xlabel="φ", ylabel="μ", title="(c) μ against φ")
+    ax.set(xlabel="φ (2D: 2/3 of the disk area fraction, as the paper)", ylabel="μ", title="(c) μ against φ")
 
     ax = axes[1, 1]
     c_y = fnum(reg.get("c_Y"))

@@ -50,10 +50,11 @@ int cmd_main_job(const std::string& out) {
   rep.in.work_precision_json = out + "/work_precision.json";
   rep.in.stability_map_json = out + "/stability_map.json";
   fmt::print("\n[{:.0f} s] ", elapsed());
-  make_report(rep);
+  const bool report_ok = make_report(rep);
   fmt::print("main job done in {:.0f} s\n", elapsed());
   if (rc == 0) rc = rc_dt;
   if (rc == 0) rc = rc_verify;
+  if (rc == 0 && !report_ok) rc = 1;
   return rc;
 }
 

@@ -69,16 +69,15 @@ std::string report_headline(const nlohmann::json& d) {
   return out;
 }
 
-std::string make_report(const ReportCommand& cmd) {
+bool make_report(const ReportCommand& cmd) {
   const nlohmann::json data = gather_report_data(cmd.in);
   const RenderResult r = render_report(data, cmd.output + "/" + cmd.in.name);
   fmt::print("report: {} (and {}), rendered in {:.1f} s\n{}", r.html, r.markdown, r.wall_seconds, report_headline(data));
-  return r.dir;
+  fmt::print("report check: {}{}\n", r.check_summary,
+             r.check_passed ? "" : fmt::format(" (the problems: {}/check.log)", r.dir));
+  return r.check_passed;
 }
 
-int cmd_report(const ReportCommand& cmd) {
-  make_report(cmd);
-  return 0;
-}
+int cmd_report(const ReportCommand& cmd) { return make_report(cmd) ? 0 : 1; }
 
 }  // namespace demcheck

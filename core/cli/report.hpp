@@ -19,8 +19,9 @@ struct ReportCommand {
 //  [--stability-map F] [--benchmarks F]`.
 CLI::App* add_report_command(CLI::App& app, ReportCommand& cmd);
 int cmd_report(const ReportCommand& cmd);
-// Gathers, renders, prints where the report is and its headline numbers; returns the folder.
-std::string make_report(const ReportCommand& cmd);
+// Gathers, renders, prints where the report is, its headline numbers and the checker's verdict;
+// returns whether the check passed.
+bool make_report(const ReportCommand& cmd);
 // The headline lines: c_mu with its interval and mu_s per regime, the analytic suite's verdict
 // and its restitution errors.
 std::string report_headline(const nlohmann::json& data);

@@ -59,6 +59,14 @@ RenderResult render_report(const nlohmann::json& data, const std::string& dir) {
   r.markdown = dir + "/report.md";
   if (!fs::exists(r.html) || !fs::exists(r.markdown))
     throw IoError("the report renderer ran but wrote no report.html / report.md in " + dir);
+  const std::string check_log = dir + "/check.log";
+  const int check_rc = std::system(fmt::format("{} {} {} > {} 2>&1", shell_quote(python),
+                                               shell_quote(dir + "/.render/check_report.py"), shell_quote(dir),
+                                               shell_quote(check_log))
+                                       .c_str());
+  r.check_passed = check_rc == 0;
+  r.check_summary = tail_of(check_log, 1);
+  if (!r.check_summary.empty()) r.check_summary = r.check_summary.substr(3);  // tail_of indents
   r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;
 }

@@ -92,7 +92,7 @@ nlohmann::json regime_block(const nlohmann::json& sweep) {
   r["dimension"] = dim;
   for (const char* k : {"c_mu", "mu_s", "mu_s_stderr", "mu_s_slope", "mu_s_star", "pe_leave", "m_leave",
                         "inv_m_peak_mu_over_mu_s_star", "pxx_over_pzz_minus_cY_mean", "c_Y", "closed_pe", "closed_m",
-                        "c_mu_scatter_rel", "n_closed", "n_valid"})
+                        "c_mu_scatter_rel", "n_closed", "n_valid", "yield_notes"})
     r[k] = pooled.contains(k) ? pooled[k] : nlohmann::json(nullptr);
   r["c_mu_ci95"] = pooled.value("c_mu_ci95", nlohmann::json::array({nullptr, nullptr}));
   // physics.md §6.1: mu_s 0.277 (2D, Trulsson 2012) / 0.382 (3D); the yield transition at
@@ -142,7 +142,9 @@ nlohmann::json bulk_work_precision_block(const nlohmann::json& sweep) {
   b["reference_dt_over_tc"] = ref.dt;
   b["reference_mu_bulk"] = ref.mu;
   // Order: slope of log |error| against log dt over the points whose error stands out of the
-  // statistical noise (more than twice the combined standard error); null when fewer than two do.
+  // statistical noise (more than 3 combined standard errors: with several comparisons, 2 would
+  // pass by chance); null when fewer than two do, or when the errors do not grow with dt (then
+  // they are not a time-step error).
   std::vector<std::pair<double, double>> resolved;
   for (std::size_t k = 0; k < pts.size(); ++k) {
     const P& p = pts[k];
@@ -152,17 +154,25 @@ nlohmann::json bulk_work_precision_block(const nlohmann::json& sweep) {
                            {"error", k == 0 ? nlohmann::json(nullptr) : num(err)},
                            {"error_stderr", k == 0 ? nlohmann::json(nullptr) : num(se)}, {"wall_seconds", num(p.wall)},
                            {"particle_steps_per_second", num(p.pss)}, {"reference", k == 0}});
-    if (k > 0 && std::isfinite(se) && err > 2 * se && err > 0) resolved.emplace_back(std::log(p.dt), std::log(err));
+    if (k > 0 && std::isfinite(se) && err > 3 * se && err > 0) resolved.emplace_back(std::log(p.dt), std::log(err));
   }
   if (resolved.size() >= 2) {
     double sx = 0, sy = 0, sxx = 0, sxy = 0;
     for (const auto& [x, y] : resolved) sx += x, sy += y, sxx += x * x, sxy += x * y;
     const double n = double(resolved.size());
-    b["order"] = (n * sxy - sx * sy) / (n * sxx - sx * sx);
-    b["note"] = fmt::format("order fitted over the {} points whose error exceeds twice its standard error", resolved.size());
+    const double order = (n * sxy - sx * sy) / (n * sxx - sx * sx);
+    if (order > 0) {
+      b["order"] = order;
+      b["note"] = fmt::format("order fitted over the {} points whose error exceeds 3 standard errors", resolved.size());
+    } else {
+      b["order"] = nullptr;
+      b["note"] = fmt::format("the resolved differences do not grow with dt (fitted slope {:.2f}): they are sampling "
+                              "noise (the standard error from time blocks underestimates it), not a time-step error",
+                              order);
+    }
   } else {
     b["order"] = nullptr;
-    b["note"] = "the bulk-mu differences are within twice their statistical error: the time-step error is below "
+    b["note"] = "the bulk-mu differences are within 3 standard errors: the time-step error is below "
                 "the sampling noise of these runs, so no order can be fitted";
   }
   return b;

@@ -144,5 +144,14 @@ TEST(ReportData, BulkWorkPrecisionFindsTheOrderOfAResolvedErrorAndRefusesNoise) 
   for (auto& m : sw["members"]) m["mu_bulk_stderr"] = 0.05;
   b = bulk_work_precision_block(sw);
   EXPECT_TRUE(b["order"].is_null());
-  EXPECT_NE(b["note"].get<std::string>().find("statistical"), std::string::npos);
+  EXPECT_NE(b["note"].get<std::string>().find("sampling noise"), std::string::npos) << b.dump();
+  // Resolved differences that shrink as dt grows are no time-step error: no order.
+  for (auto& m : sw["members"]) {
+    const double dt = m["dt_over_tc"].get<double>();
+    m["mu_bulk"] = dt == 0.01 ? 0.36 : 0.36 + 1e-3 / dt;
+    m["mu_bulk_stderr"] = 1e-7;
+  }
+  b = bulk_work_precision_block(sw);
+  EXPECT_TRUE(b["order"].is_null()) << b.dump();
+  EXPECT_NE(b["note"].get<std::string>().find("do not grow"), std::string::npos) << b.dump();
 }

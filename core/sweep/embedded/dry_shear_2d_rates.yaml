@@ -4,6 +4,7 @@
 # longer, so that each accumulates a few strain units after the transient (the top wall lands by
 # t ~ 45; the shear profile then needs a strain of about 1-2 to settle), and write frames less often.
 sweep: dry_shear_2d_rates
+label: 2D dry shear (mu_c = 0.4, e = 0.1) at I = 0.01 ... 0.2
 scene: embedded:golden_dry_shear_2d_ci
 members:
   - {name: I0.20, set: {drive.mean_shear_rate: 0.2, time.duration: 100, output.every: 0.5}, analysis: {from: 50}}
