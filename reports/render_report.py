@@ -48,17 +48,32 @@ def is_restitution_check(c):
     return "restitution" in (case + " " + name).lower() or bool(re.search(r"(^|\s)e(_in|_eff)?\s*(=|\(|$)", name))
 
 
+def undetermined_reason(g, key):
+    """Why a regime's metric is null: the mu_s fit's note, or the yield note that names the key."""
+    if key in ("mu_s", "mu_s_stderr", "mu_s_slope"):
+        return g.get("mu_s_note")
+    hits = [str(n) for n in g.get("yield_notes") or [] if str(n).startswith(key + ":")]
+    return "; ".join(hits) or None
+
+
 def headline(r, d):
     r.heading(2, "Headline")
     regs = d.get("regimes")
     if regs:
-        rows = []
+        headers, rows = ["regime", "c_mu", "c_mu ci95 low", "c_mu ci95 high"], []
+        with_mu_s = any(fnum(g.get("mu_s")) is not None for g in regs)
+        if with_mu_s:
+            headers += ["mu_s", "mu_s stderr"]
         for g in regs:
             ci = g.get("c_mu_ci95") or [None, None]
-            rows.append([text(g.get("name")), num(g.get("c_mu")), num(ci[0]), num(ci[1]), num(g.get("mu_s")),
-                         num(g.get("mu_s_stderr"))])
-        r.table(Table("headline-regimes", "Per regime: c_mu (95 % interval) and mu_s (± standard error)",
-                      ["regime", "c_mu", "c_mu ci95 low", "c_mu ci95 high", "mu_s", "mu_s stderr"], rows))
+            row = [text(g.get("name")), num(g.get("c_mu")), num(ci[0]), num(ci[1])]
+            if with_mu_s:
+                row += [num(g.get("mu_s")), num(g.get("mu_s_stderr"))]
+            rows.append(row)
+        r.table(Table("headline-regimes", "Per regime: c_mu (95 % interval) and mu_s (± standard error)", headers, rows))
+        if not with_mu_s:
+            r.para("mu_s not determined: " + "; ".join(f"{g.get('name')}: {undetermined_reason(g, 'mu_s') or 'not computed'}"
+                                                       for g in regs) + ".")
     items = []
     checks = (d.get("analytic") or {}).get("checks")
     if checks is not None:
@@ -163,7 +178,7 @@ def paper_table(r, regs):
         if key not in ("ci_lo", "ci_hi") and all(fnum(g.get(key)) is None for g in regs):
             # Not a missing number but a result: the data never showed it (e.g. the points stay
             # on the law down to the lowest bin). Said in words below the table, with the reason.
-            why = [n for g in regs for n in (g.get("yield_notes") or []) if str(n).startswith(key + ":")]
+            why = [w for w in (undetermined_reason(g, key) for g in regs) if w]
             undetermined.append(f"{label} ({'; '.join(why) if why else 'not computed'})")
             continue
         row = [text(label)]

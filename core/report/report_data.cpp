@@ -92,7 +92,7 @@ nlohmann::json regime_block(const nlohmann::json& sweep) {
   r["dimension"] = dim;
   for (const char* k : {"c_mu", "mu_s", "mu_s_stderr", "mu_s_slope", "mu_s_star", "pe_leave", "m_leave",
                         "inv_m_peak_mu_over_mu_s_star", "pxx_over_pzz_minus_cY_mean", "c_Y", "closed_pe", "closed_m",
-                        "c_mu_scatter_rel", "n_closed", "n_valid", "yield_notes"})
+                        "c_mu_scatter_rel", "n_closed", "n_valid", "yield_notes", "mu_s_note"})
     r[k] = pooled.contains(k) ? pooled[k] : nlohmann::json(nullptr);
   r["c_mu_ci95"] = pooled.value("c_mu_ci95", nlohmann::json::array({nullptr, nullptr}));
   // physics.md §6.1: mu_s 0.277 (2D, Trulsson 2012) / 0.382 (3D); the yield transition at

@@ -240,6 +240,9 @@ nlohmann::json collect_sweep(const SweepSpec& spec, const std::vector<MemberRun>
     pj["mu_s_stderr"] = num(mi.mu_s_stderr);
     pj["mu_s_slope"] = num(mi.slope);
     pj["mu_s_members"] = mi.n;
+    if (!std::isfinite(mi.mu_s))
+      pj["mu_s_note"] = mi.n < 2 ? "fewer than 2 analysed members"
+                                 : "the members' I span less than a factor 2: a line through them says nothing about I -> 0";
     pj["dimension"] = pooled.dimension;
     pj["closed_pe"] = pooled.options.closed_pe;
     pj["closed_m"] = pooled.options.closed_m;
