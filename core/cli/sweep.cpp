@@ -28,7 +28,11 @@ int run_and_collect_sweep(const SweepCommand& cmd, nlohmann::json* collected) {
   if (cmd.list) {
     for (const SweepMember& m : spec.members) {
       std::string keys;
-      for (const auto& [k, v] : m.set) keys += fmt::format("{}{} = {}", keys.empty() ? "" : ", ", k, v.Scalar());
+      for (const auto& [k, v] : m.set) {
+        YAML::Emitter e;  // flow style, so that a map value ({law: none}) prints on the line
+        e << YAML::Flow << v;
+        keys += fmt::format("{}{} = {}", keys.empty() ? "" : ", ", k, e.c_str());
+      }
       fmt::print("{:<32} {}\n", m.name, keys);
     }
     return 0;

@@ -11,7 +11,7 @@ members:
   # mu_c = 100: grains cannot slide, and while the top wall lands the jamming column briefly
   # overlaps single contacts by up to ~0.3 of a radius; the stop limit is raised from 0.2 to 0.35
   # for this member only (the steady shear stays far below it).
-  - {name: mu_c100, set: {contact.tangential.friction: 100, stability: {max_overlap_fraction: 0.35}}}
+  - {name: mu_c100, set: {contact.tangential.friction: 100, stability.max_overlap_fraction: 0.35}}
   - {name: mu_c0.4_e0.9, set: {contact.normal.restitution: 0.9}}
 seeds: [11, 12]
 analysis: {from: 50, axes: z, width: 1.0, blocks: 10, resamples: 200}
