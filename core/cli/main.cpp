@@ -79,7 +79,8 @@ int cmd_run(const std::string& scene_path, const RunFlags& f) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"demcheck: a reference DEM core and verification harness"};
+  CLI::App app{"demcheck: a reference DEM core and verification harness.\nWith no subcommand: the main job (a sweep of the 2D dry shear cell, the analytic suite, the "
+               "stability map and the report, into reports/out/main)"};
   app.require_subcommand(0, 1);
   bool show_version = false;
   app.add_flag("--version", show_version, "print version and build provenance");
