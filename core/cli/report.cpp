@@ -22,8 +22,10 @@ CLI::App* add_report_command(CLI::App& app, ReportCommand& cmd) {
   r->add_option("--sweep", cmd.in.sweeps, "a `demcheck sweep` output folder: one regime (repeatable)");
   r->add_option("--dt-sweep", cmd.in.dt_sweeps, "a sweep over time.dt_over_tc: bulk mu against run time (repeatable)");
   r->add_option("--verify", cmd.in.verify_json, "demcheck verify --json output");
-  r->add_option("--work-precision", cmd.in.work_precision_json, "demcheck verify --work-precision --json output");
-  r->add_option("--stability-map", cmd.in.stability_map_json, "demcheck verify --stability-map --json output");
+  r->add_option("--work-precision", cmd.in.work_precision_json,
+                "demcheck verify --work-precision --json output (default: computed, ~1 s)");
+  r->add_option("--stability-map", cmd.in.stability_map_json,
+                "demcheck verify --stability-map --json output (default: computed, ~4 s)");
   r->add_option("--benchmarks", cmd.in.benchmark_json, "Google Benchmark JSON (demcheck_bench --benchmark_format=json)");
   return r;
 }
@@ -32,11 +34,14 @@ std::string report_headline(const nlohmann::json& d) {
   std::string out;
   for (const auto& r : d.value("regimes", nlohmann::json::array())) {
     const auto& ci = r["c_mu_ci95"];
-    out += fmt::format("  {}: c_mu = {} (95% interval [{}, {}], {} closed cells); mu_s = {} +- {} "
-                       "(paper {}); mu_s* = {}\n",
+    const std::string mu_s =
+        r["mu_s"].is_number()
+            ? fmt::format("mu_s = {} +- {} (paper {})", show(r["mu_s"]), show(r["mu_s_stderr"]), show(r["paper"]["mu_s"], "{:.3f}"))
+            : fmt::format("mu_s not determined ({})",
+                          r["mu_s_note"].is_string() ? r["mu_s_note"].get<std::string>() : std::string("no fit"));
+    out += fmt::format("  {}: c_mu = {} (95% interval [{}, {}], {} closed cells); {}; mu_s* = {}\n",
                        r.value("label", r.value("name", "")), show(r["c_mu"]), show(ci[0]), show(ci[1]),
-                       r.value("n_closed", 0), show(r["mu_s"]), show(r["mu_s_stderr"]), show(r["paper"]["mu_s"], "{:.3f}"),
-                       show(r["mu_s_star"]));
+                       r.value("n_closed", 0), mu_s, show(r["mu_s_star"]));
   }
   if (d.contains("analytic")) {
     int pass = 0, fail = 0;

@@ -54,7 +54,7 @@ const LammpsRow kLammps[] = {{10, 6.09e-3, 9.64e-3, 7.92e-4, 9.19e-3}, {20, 1.43
 }  // namespace
 
 int cmd_work_precision(const std::string& json_path) {
-  const std::vector<double> ns = {10, 20, 50, 100, 200, 500};
+  const std::vector<double>& ns = kWorkPrecisionSteps;
   nlohmann::json j;
   j["provenance"] = provenance();
   j["series"] = nlohmann::json::array();
@@ -75,32 +75,13 @@ int cmd_work_precision(const std::string& json_path) {
                  a.steps_per_contact, a.e_error, a.order_e, a.tc_error, a.order_tc, a.wall_seconds, b.e_error, b.tc_error,
                  b.wall_seconds, le, lt);
     }
-    for (const WorkPrecisionSeries* s : {&c, &l}) {
-      nlohmann::json js = {{"law", s->law}, {"scheme", s->scheme}, {"e_nominal", s->e_nominal}, {"e_reference", s->e_reference},
-                           {"tc_reference", s->tc_reference}, {"reference", s->reference}, {"points", nlohmann::json::array()}};
-      for (const auto& p : s->points)
-        js["points"].push_back({{"steps_per_contact", p.steps_per_contact}, {"e", p.e}, {"e_error", p.e_error},
-                                {"tc_error", p.tc_error}, {"wall_seconds", p.wall_seconds}, {"order_e", p.order_e},
-                                {"order_tc", p.order_tc}});
-      j["series"].push_back(js);
-    }
+    j["series"].push_back(c);
+    j["series"].push_back(l);
   }
   fmt::print("\nLAMMPS columns: Debian lmp 29 Sep 2021 on the same impact (lammps.md); its Hertz is pair granular "
              "tsuji, whose exact e is 0.928355, not this core's LIGGGHTS Hertz: compare orders, not values.\n");
   if (!json_path.empty()) write_file_atomically(json_path, j.dump(2) + "\n");
   return 0;
-}
-
-nlohmann::json stability_map_json(const StabilityMap& m) {
-  auto num = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
-  nlohmann::json j = {{"dt_over_tc", m.dt_over_tc}, {"stiffness", m.stiffness}, {"restitution", m.restitution},
-                      {"tolerance", m.tolerance}, {"cells", nlohmann::json::array()}};
-  for (const StabilityCell& c : m.cells)
-    j["cells"].push_back({{"dt_over_tc", c.dt_over_tc}, {"stiffness", c.stiffness}, {"restitution", c.restitution},
-                          {"status", c.status}, {"error", num(c.error)}, {"e_error", num(c.e_error)},
-                          {"tc_error", num(c.tc_error)}, {"dt_omega", c.dt_omega}, {"pack_steps", c.pack_steps},
-                          {"wall_seconds", c.wall_seconds}, {"detail", c.detail}});
-  return j;
 }
 
 int cmd_stability_map(const std::string& json_path) {

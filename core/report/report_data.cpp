@@ -15,6 +15,8 @@
 
 #include "core/io/io_error.hpp"
 #include "core/util/provenance.hpp"
+#include "core/verify/stability_map.hpp"
+#include "core/verify/work_precision.hpp"
 
 namespace demcheck {
 namespace {
@@ -200,10 +202,23 @@ nlohmann::json gather_report_data(const ReportInputs& in) {
   if (in.dt_sweeps.empty()) d.erase("bulk_work_precision");
   if (in.sweeps.empty()) d.erase("regimes");
   if (!in.verify_json.empty()) d["analytic"] = read_json_file(in.verify_json, "demcheck verify --json");
-  if (!in.work_precision_json.empty())
+  // Every report states error against run time and the stability map: computed here (about 5 s)
+  // when no file is given.
+  if (!in.work_precision_json.empty()) {
     d["work_precision"] = read_json_file(in.work_precision_json, "demcheck verify --work-precision --json");
-  if (!in.stability_map_json.empty())
+  } else {
+    nlohmann::json series = nlohmann::json::array();
+    for (const char* law : {"linear", "hertz"})
+      for (ContactScheme scheme : {ContactScheme::Consistent, ContactScheme::Lammps})
+        series.push_back(work_precision(law, scheme, 0.9, kWorkPrecisionSteps));
+    d["work_precision"] = {{"series", series}, {"computed_by", "demcheck report"}};
+  }
+  if (!in.stability_map_json.empty()) {
     d["stability_map"] = read_json_file(in.stability_map_json, "demcheck verify --stability-map --json");
+  } else {
+    d["stability_map"] = stability_map_json(stability_map(kStabilityMapDt, kStabilityMapStiffness, kStabilityMapRestitution));
+    d["stability_map"]["computed_by"] = "demcheck report";
+  }
   if (!in.benchmark_json.empty())
     d["benchmarks"] = read_json_file(in.benchmark_json, "demcheck_bench --benchmark_format=json");
   d["provenance"] = report_provenance(sweeps);

@@ -18,7 +18,8 @@ struct ReportInputs {
 };
 
 // Reads the inputs (IoError naming the file when one is missing or not JSON) and assembles the
-// report data; the paper's values come from physics.md §6.1.
+// report data; the paper's values come from physics.md §6.1. Without a work-precision or a
+// stability-map file it computes both (about 5 s), so that every report states them.
 nlohmann::json gather_report_data(const ReportInputs& in);
 
 // One regime's block from a sweep.json (the members, pooled numbers, points and paper values).

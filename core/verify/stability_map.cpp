@@ -104,4 +104,16 @@ StabilityMap stability_map(const std::vector<double>& dt_over_tc, const std::vec
   return m;
 }
 
+nlohmann::json stability_map_json(const StabilityMap& m) {
+  auto num = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
+  nlohmann::json j = {{"dt_over_tc", m.dt_over_tc}, {"stiffness", m.stiffness}, {"restitution", m.restitution},
+                      {"tolerance", m.tolerance}, {"cells", nlohmann::json::array()}};
+  for (const StabilityCell& c : m.cells)
+    j["cells"].push_back({{"dt_over_tc", c.dt_over_tc}, {"stiffness", c.stiffness}, {"restitution", c.restitution},
+                          {"status", c.status}, {"error", num(c.error)}, {"e_error", num(c.e_error)},
+                          {"tc_error", num(c.tc_error)}, {"dt_omega", c.dt_omega}, {"pack_steps", c.pack_steps},
+                          {"wall_seconds", c.wall_seconds}, {"detail", c.detail}});
+  return j;
+}
+
 }  // namespace demcheck

@@ -14,6 +14,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 namespace demcheck {
 
 struct StabilityCell {
@@ -36,5 +38,14 @@ struct StabilityMap {
 StabilityMap stability_map(const std::vector<double>& dt_over_tc, const std::vector<double>& stiffness,
                            const std::vector<double>& restitution, double tolerance = 0.01);
 StabilityCell stability_cell(double dt_over_tc, double stiffness, double restitution, double tolerance);
+
+// The default grid (`demcheck verify --stability-map` and every report): dt/t_c from well inside
+// to past the undamped Verlet limit (dt omega = 2, dt/t_c ~ 0.64), stiffness over four decades,
+// low to high restitution.
+inline const std::vector<double> kStabilityMapDt = {0.005, 0.01, 0.02, 0.05, 0.1, 0.2, 0.35, 0.6};
+inline const std::vector<double> kStabilityMapStiffness = {1e3, 1e5, 1e7};
+inline const std::vector<double> kStabilityMapRestitution = {0.1, 0.5, 0.9};
+// The map as report_data.json's stability_map block.
+nlohmann::json stability_map_json(const StabilityMap& m);
 
 }  // namespace demcheck

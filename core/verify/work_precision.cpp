@@ -63,4 +63,13 @@ WorkPrecisionSeries work_precision(const std::string& law, ContactScheme scheme,
   return out;
 }
 
+void to_json(nlohmann::json& j, const WorkPrecisionSeries& s) {
+  j = {{"law", s.law}, {"scheme", s.scheme}, {"e_nominal", s.e_nominal}, {"e_reference", s.e_reference},
+       {"tc_reference", s.tc_reference}, {"reference", s.reference}, {"points", nlohmann::json::array()}};
+  for (const auto& p : s.points)
+    j["points"].push_back({{"steps_per_contact", p.steps_per_contact}, {"e", p.e}, {"e_error", p.e_error},
+                           {"tc_error", p.tc_error}, {"wall_seconds", p.wall_seconds}, {"order_e", p.order_e},
+                           {"order_tc", p.order_tc}});
+}
+
 }  // namespace demcheck

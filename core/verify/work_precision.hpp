@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "core/system/system.hpp"
 
 namespace demcheck {
@@ -28,5 +30,9 @@ struct WorkPrecisionSeries {
 
 WorkPrecisionSeries work_precision(const std::string& law, ContactScheme scheme, double e,
                                    const std::vector<double>& steps_per_contact, int repeats = 3);
+
+// The t_c/dt of `demcheck verify --work-precision` and of every report.
+inline const std::vector<double> kWorkPrecisionSteps = {10, 20, 50, 100, 200, 500};
+void to_json(nlohmann::json& j, const WorkPrecisionSeries& s);
 
 }  // namespace demcheck

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
-// `demcheck report` end to end through the binary: a real (tiny) sweep, the analytic suite, the
-// error-against-run-time and stability-map JSON -> report.html + report.md, then the checker
+// `demcheck report` end to end through the binary: a real (small) sweep, the analytic suite and
+// the error-against-run-time JSON (the stability map the report computes itself) -> report.html +
+// report.md, then the checker
 // (reports/check_report.py): every plot a non-blank PNG, every numeric table cell a number, every
 // regime named. And the checker itself must fail on a blanked plot and on a non-number.
 #include <gtest/gtest.h>
@@ -65,10 +66,9 @@ const Built& built() {
     const std::string cmd =
         bin + " sweep " + r + "/tiny_sweep.yaml -o " + r + "/sweep > " + log + " 2>&1 && " + bin +
         " verify --filter 'linear' --json " + r + "/verify.json >> " + log + " 2>&1 && " + bin +
-        " verify --work-precision --json " + r + "/wp.json >> " + log + " 2>&1 && " + bin +
-        " verify --stability-map --json " + r + "/sm.json >> " + log + " 2>&1 && " + bin + " report --name e2e -o " + r +
+        " verify --work-precision --json " + r + "/wp.json >> " + log + " 2>&1 && " + bin + " report --name e2e -o " + r +
         "/out --sweep " + r + "/sweep --dt-sweep " + r + "/sweep --verify " + r + "/verify.json --work-precision " + r +
-        "/wp.json --stability-map " + r + "/sm.json >> " + log + " 2>&1";
+        "/wp.json >> " + log + " 2>&1";  // no --stability-map: the report computes the map itself
     x.rc = sh(cmd);
     x.log = slurp(log);
     x.report = x.root / "out" / "e2e";
@@ -102,7 +102,8 @@ TEST(Report, EveryPlotExistsAndEveryTableCellHoldsANumber) {
     EXPECT_TRUE(d["provenance"].contains(k)) << k;
   EXPECT_EQ(d["regimes"][0]["members"].size(), 4u);
   EXPECT_FALSE(d["work_precision"]["series"].empty());
-  EXPECT_EQ(d["stability_map"]["cells"].size(), 72u);
+  EXPECT_EQ(d["stability_map"]["cells"].size(), 72u) << "computed by the report when no file is given";
+  EXPECT_EQ(d["stability_map"]["computed_by"], "demcheck report");
 }
 
 TEST(Report, TheCheckerFailsOnABlankPlotAndOnANonNumber) {
