@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "core/forces/gravity.hpp"
+#include "core/forces/viscous_drag.hpp"
 #include "core/model/damping.hpp"
 #include "core/scene/packing.hpp"
 
@@ -276,6 +277,7 @@ System build_system(const Scene& sc, TimestepInfo* out) {
       s.walls.push_back(pw);
     }
   if (sc.gravity) s.terms.push_back(std::make_unique<Gravity>(*sc.gravity));
+  if (sc.fluid_viscosity > 0) s.terms.push_back(std::make_unique<ViscousDrag>(sc.fluid_viscosity));
   s.scheme = sc.scheme == "lammps" ? ContactScheme::Lammps : ContactScheme::Consistent;
   s.neighbor_mode = sc.neighbor_mode == "brute_force" ? NeighborMode::BruteForce : NeighborMode::Verlet;
   s.list = VerletList(sc.skin > 0 ? sc.skin : 0.2 * d);
@@ -299,6 +301,16 @@ System build_system(const Scene& sc, TimestepInfo* out) {
         "(dt_over_tc <= {:.3g}) or soften the contacts.",
         sc.source, s.dt, s.dt * info.omega_max, kStabilityLimit, info.omega_max, info.dt_over_tc(), info.t_contact,
         kStabilityLimit / info.omega_max, kStabilityLimit / info.omega_max / info.t_contact));
+  // The drag is explicit too (core/forces/viscous_drag.hpp): the same margin on its relaxation rate.
+  if (sc.fluid_viscosity > 0) {
+    const double g = drag_rate_max(s, sc.fluid_viscosity);
+    if (s.dt * g > kStabilityLimit)
+      throw SceneError(fmt::format(
+          "{}: time: dt = {:.4g} is past the viscous drag's stability limit: dt * gamma_max = {:.3g} > {} "
+          "(gamma_max = max(3 pi eta d / m, pi eta d^3 / I) = {:.4g} of the lightest grain, eta_f = {:.4g}). "
+          "Lower dt below {:.4g}, or, for eta_f -> infinity, use overdamped dynamics.",
+          sc.source, s.dt, s.dt * g, kStabilityLimit, g, sc.fluid_viscosity, kStabilityLimit / g));
+  }
   if (out) *out = info;
   return s;
 }

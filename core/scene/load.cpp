@@ -219,6 +219,11 @@ Scene load_scene_text(const std::string& text, const std::string& name) {
         if (sc.gravity) throw f.error("gravity", "gravity is given twice");
         sc.gravity = read_vec(f, "gravity", sc.dimension);
       }
+      if (f.has("viscous_drag")) {
+        if (sc.fluid_viscosity > 0) throw f.error("viscous_drag", "viscous_drag is given twice");
+        const MapReader vd = f.map("viscous_drag");
+        sc.fluid_viscosity = vd.positive<double>("viscosity");
+      }
       f.finish();
     }
   if (auto dr = root.optional_map("drive")) {
@@ -235,6 +240,10 @@ Scene load_scene_text(const std::string& text, const std::string& name) {
     if (bottom != 1 || top != 1)
       throw dr->error("mean_shear_rate", "a mean shear rate needs one glued wall on each side (bottom and top)");
   }
+  if (sc.fluid_viscosity > 0 && !(sc.drive_shear_rate > 0 || sc.lees_edwards_rate != 0))
+    throw root.error("forces", "viscous_drag acts against the imposed shear flow: it needs drive.mean_shear_rate "
+                               "(glued walls) or domain.lees_edwards");
+
   load_time(root.map("time"), sc);
   if (auto nb = root.optional_map("neighbor")) {
     sc.skin = nb->positive_or<double>("skin", 0.0);

@@ -84,6 +84,7 @@ struct Scene {
   double lees_edwards_rate = 0;      // > 0: Lees-Edwards images with this shear rate
   std::vector<WallSpec> walls;
   std::optional<Vec3> gravity;
+  double fluid_viscosity = 0.0;      // forces: [{viscous_drag: {viscosity: eta_f}}]: Stokes drag against the imposed shear
   double drive_shear_rate = 0.0;     // drive.mean_shear_rate: > 0 moves the glued walls at -/+ gdot H/2
   // time
   double dt = 0, dt_over_tc = 0;     // one of them > 0

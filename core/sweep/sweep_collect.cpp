@@ -141,10 +141,14 @@ nlohmann::json collect_sweep(const SweepSpec& spec, const std::vector<MemberRun>
                          {"dir", r.dir},            {"steps", r.steps},               {"particles", r.particles},
                          {"run_wall_seconds", r.wall_seconds}, {"particle_steps_per_second", r.particle_steps_per_second},
                          {"provenance_hash", r.provenance_hash}, {"dt_over_tc", num(r.dt_over_tc)}};
+    double eta_f = 0.0;  // the member's fluid viscosity: I_nu, K and St of its analysis
     try {
-      mj["seed"] = load_scene_file(r.scene_file).particles.seed;
+      const Scene sc = load_scene_file(r.scene_file);
+      mj["seed"] = sc.particles.seed;
+      eta_f = sc.fluid_viscosity;
+      mj["fluid_viscosity"] = eta_f;
     } catch (const std::exception&) {
-      mj["seed"] = nullptr;  // the scene file was removed since the run: the seed is unknown
+      mj["seed"] = nullptr;  // the scene file was removed since the run: seed and viscosity unknown
     }
     nlohmann::json ov = nlohmann::json::object();
     for (const auto& [k, v] : sm.set) ov[k] = yaml_to_json(v);
@@ -155,6 +159,7 @@ nlohmann::json collect_sweep(const SweepSpec& spec, const std::vector<MemberRun>
     }
     AnalyzeOptions o = sm.analysis;
     o.inputs = {{r.trajectory, ""}};
+    if (o.rheology.fluid_viscosity == 0) o.rheology.fluid_viscosity = eta_f;
     const AnalyzeResult a = analyze(o);
     const nlohmann::json summary = summary_json(a, o);
     write_file_atomically(r.dir + "/summary.json", summary.dump(2) + "\n");
