@@ -11,8 +11,10 @@
 #include "core/integrate/wall_drive.hpp"
 #include "core/scene/build.hpp"
 #include "core/util/input_error.hpp"
+#include "verification/support/group_com.hpp"
 
 using namespace demcheck;
+using demcheck::test::group_com_z;
 
 namespace {
 // Three grains in a tall cell between two glued walls sheared at gdot = 0.4; no pressure, so the
@@ -25,12 +27,6 @@ std::string cell(const std::string& forces) {
          "walls:\n  - {type: glued, side: bottom, thickness: 3.0}\n  - {type: glued, side: top, thickness: 3.0}\n"
          "drive: {mean_shear_rate: 0.4}\n" + forces + "time: {dt_over_tc: 0.02, steps: 10}\n";
 }
-double com_z(const System& s, int g) {
-  double m = 0, mz = 0;
-  for (std::size_t i = 0; i < s.particles.size(); ++i)
-    if (s.particles.group[i] == g) m += s.particles.mass[i], mz += s.particles.mass[i] * s.particles.x[i].z();
-  return mz / m;
-}
 }  // namespace
 
 // The scheme reads v at the half step, so w_k = v_{k+1/2} - U obeys w_0 = (v_0 - U)(1 - h gamma),
@@ -42,11 +38,11 @@ TEST(ViscousDrag, FreeGrainsRelaxToTheAffineFlowAndItsRotationAtTheStokesRates) 
   const double eta = 0.1;
   System s = build_system(load_scene_text(cell("forces: [{viscous_drag: {viscosity: 0.1}}]\n"), "drag"));
   ASSERT_EQ(s.terms.size(), 1u);
-  const double gdot = 0.4, z_mid = 0.5 * (com_z(s, 0) + com_z(s, 1));
+  const double gdot = 0.4, z_mid = 0.5 * (group_com_z(s, 0) + group_com_z(s, 1));
   // U equals the walls' velocities at their centres of mass (the drive's -/+ gdot H / 2).
   apply_shear_drive(s);
-  EXPECT_NEAR(affine_flow_x(s, com_z(s, 1)), s.groups[1].velocity.x(), 1e-12);
-  EXPECT_NEAR(affine_flow_x(s, com_z(s, 0)), s.groups[0].velocity.x(), 1e-12);
+  EXPECT_NEAR(affine_flow_x(s, group_com_z(s, 1)), s.groups[1].velocity.x(), 1e-12);
+  EXPECT_NEAR(affine_flow_x(s, group_com_z(s, 0)), s.groups[0].velocity.x(), 1e-12);
   std::vector<std::size_t> free;
   for (std::size_t i = 0; i < s.particles.size(); ++i)
     if (s.particles.is_free(i)) free.push_back(i);

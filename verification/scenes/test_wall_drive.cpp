@@ -9,8 +9,10 @@
 #include "core/integrate/wall_drive.hpp"
 #include "core/scene/build.hpp"
 #include "core/util/input_error.hpp"
+#include "verification/support/group_com.hpp"
 
 using namespace demcheck;
+using demcheck::test::group_com_z;
 
 namespace {
 
@@ -26,13 +28,6 @@ std::string cell(const std::string& top_extra, const std::string& drive, const s
          top_extra + "}\n" + drive + "time: {dt_over_tc: 0.02, steps: 10}\n";
 }
 
-// Centre-of-mass height of group g, from the grains (independent of RigidGroup::z).
-double com_z(const System& s, int g) {
-  double m = 0, mz = 0;
-  for (std::size_t i = 0; i < s.particles.size(); ++i)
-    if (s.particles.group[i] == g) m += s.particles.mass[i], mz += s.particles.mass[i] * s.particles.x[i].z();
-  return mz / m;
-}
 
 }  // namespace
 
@@ -46,16 +41,16 @@ TEST(WallDrive, PressureWallFallsFreelyUnderPA) {
   const RigidGroup& top = s.groups[1];
   ASSERT_GT(top.pressure, 0);
   const double area = s.box.length.x() * s.box.length.y(), a = 2.5 * area / top.mass;
-  const double z0 = com_z(s, 1), g0 = top.z;
+  const double z0 = group_com_z(s, 1), g0 = top.z;
   EXPECT_NEAR(g0, z0, 1e-12);
   VelocityVerlet vv(s);
   vv.setup();
   const int n = 400;
   for (int k = 0; k < n; ++k) vv.step();
   const double t = n * s.dt;
-  ASSERT_GT(com_z(s, 1) - 3.0, 9.0 + 1.0) << "the wall reached the grains: the test would not be free fall";
+  ASSERT_GT(group_com_z(s, 1) - 3.0, 9.0 + 1.0) << "the wall reached the grains: the test would not be free fall";
   EXPECT_NEAR(s.groups[1].z, z0 - 0.5 * a * t * t, 1e-12 * z0);
-  EXPECT_NEAR(com_z(s, 1), z0 - 0.5 * a * t * t, 1e-11 * z0);
+  EXPECT_NEAR(group_com_z(s, 1), z0 - 0.5 * a * t * t, 1e-11 * z0);
   EXPECT_NEAR(s.groups[1].velocity.z(), -a * t, 1e-12 * a * t);
   EXPECT_EQ(s.groups[0].velocity.z(), 0.0);  // the bottom wall has no pressure: it stays put
 }
@@ -78,7 +73,7 @@ TEST(WallDrive, DampedPressureWallApproachesTheTerminalSpeedPAOverC) {
   vv.setup();
   const int n = 400;
   for (int k = 0; k < n; ++k) vv.step();
-  ASSERT_GT(com_z(s, 1) - 3.0, 9.0 + 1.0) << "the wall reached the grains";
+  ASSERT_GT(group_com_z(s, 1) - 3.0, 9.0 + 1.0) << "the wall reached the grains";
   EXPECT_NEAR(s.groups[1].velocity.z(), v_inf * (1 - std::pow(q, 2 * n)), 1e-12 * std::fabs(v_inf));
   const double t = n * s.dt, gamma = 300.0 / top.mass;
   ASSERT_GT(gamma * t, 3.0) << "the test should reach the terminal speed";
@@ -95,13 +90,13 @@ TEST(WallDrive, MeanShearRateFollowsTheGap) {
   double h_first = 0;
   for (int k = 0; k < 3000; ++k) {
     vv.step();
-    if (k == 0) h_first = com_z(s, 1) - com_z(s, 0);
+    if (k == 0) h_first = group_com_z(s, 1) - group_com_z(s, 0);
   }
   // The wall moved since (so the test follows a changing gap), and the speeds match the gap at the
   // start of the last step: the gap then is the current one minus the last step's z motion
   // (taken here with v_z at the end of the step instead of mid-step: an error of dt^2 a_z / 2,
   // far below the 1e-6 h allowed).
-  const double h = com_z(s, 1) - com_z(s, 0) - s.dt * s.groups[1].velocity.z();
+  const double h = group_com_z(s, 1) - group_com_z(s, 0) - s.dt * s.groups[1].velocity.z();
   EXPECT_GT(std::fabs(h - h_first), 0.5);
   EXPECT_NEAR(s.groups[1].velocity.x(), 0.5 * 0.2 * h, 1e-6 * h);
   EXPECT_NEAR(s.groups[0].velocity.x(), -s.groups[1].velocity.x(), 1e-15);
