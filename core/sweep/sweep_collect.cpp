@@ -198,8 +198,10 @@ nlohmann::json collect_sweep(const SweepSpec& spec, const std::vector<MemberRun>
     }
     append(pooled, lr);
     sims.push_back(lr);
-    bulk_i.push_back(b.i);
-    bulk_mu.push_back(b.mu);
+    if (eta_f == 0) {  // mu(I) is the dry flows' law: a suspension's mu is not a function of I alone
+      bulk_i.push_back(b.i);
+      bulk_mu.push_back(b.mu);
+    }
     if (resamples.empty()) level = o.bootstrap.level, seed = o.bootstrap.seed, blocks = a.fit.n_blocks;
     same_bootstrap = same_bootstrap && o.bootstrap.seed == seed && a.fit.n_blocks == blocks &&
                      (resamples.empty() || a.resample_sums.size() == resamples.front().size());
@@ -246,7 +248,7 @@ nlohmann::json collect_sweep(const SweepSpec& spec, const std::vector<MemberRun>
     pj["mu_s_slope"] = num(mi.slope);
     pj["mu_s_members"] = mi.n;
     if (!std::isfinite(mi.mu_s))
-      pj["mu_s_note"] = mi.n < 2 ? "fewer than 2 analysed members"
+      pj["mu_s_note"] = mi.n < 2 ? "fewer than 2 analysed dry members (mu(I) is the dry flows' law)"
                                  : "the members' I span less than a factor 2: a line through them says nothing about I -> 0";
     pj["dimension"] = pooled.dimension;
     pj["closed_pe"] = pooled.options.closed_pe;

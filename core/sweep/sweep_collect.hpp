@@ -2,7 +2,7 @@
 // Collects a sweep's members into one analysis: each member's trajectory is analysed on its own
 // (OUT/members/NAME/summary.json and fields.h5, as `demcheck analyze` writes them), then every
 // member's cells are pooled into one c_mu fit with a bootstrap interval, the yield metrics and the
-// collapse scatters across members, and mu_s from the members' bulk mu against I. Written to
+// collapse scatters across members, and mu_s from the dry members' bulk mu against I. Written to
 // OUT/sweep.json; the keys are in docs/sweep.md.
 #pragma once
 #include <functional>
