@@ -60,10 +60,12 @@ int run_and_collect_sweep(const SweepCommand& cmd, nlohmann::json* collected) {
   auto show = [](const nlohmann::json& v) { return v.is_number() ? fmt::format("{:.4f}", v.get<double>()) : std::string("n/a"); };
   if (p.value("members_analysed", 0) > 0) {
     const auto& ci = p["c_mu_ci95"];
-    fmt::print("pooled over {} members: c_mu = {} (95% interval [{}, {}]), {} closed cells; mu_s = {} +- {} "
-               "(bulk mu = mu_s + b I over the members)\n",
-               p["members_analysed"].get<int>(), show(p["c_mu"]), show(ci[0]), show(ci[1]), p.value("n_closed", 0),
-               show(p["mu_s"]), show(p["mu_s_stderr"]));
+    const std::string mu_s =
+        p["mu_s"].is_number()
+            ? fmt::format("mu_s = {} +- {} (bulk mu = mu_s + b I over the dry members)", show(p["mu_s"]), show(p["mu_s_stderr"]))
+            : fmt::format("mu_s not determined ({})", p["mu_s_note"].is_string() ? p["mu_s_note"].get<std::string>() : "no fit");
+    fmt::print("pooled over {} members: c_mu = {} (95% interval [{}, {}]), {} closed cells; {}\n",
+               p["members_analysed"].get<int>(), show(p["c_mu"]), show(ci[0]), show(ci[1]), p.value("n_closed", 0), mu_s);
   }
   fmt::print("wrote {}/sweep.json\n", o.out_dir);
   bool interrupted = false, failed = false;
