@@ -29,6 +29,12 @@ TEST(SweepMpi, TwoRanksShareTheMembersAndRankZeroCollects) {
   if (std::system("command -v mpirun > /dev/null 2>&1") != 0) GTEST_SKIP() << "no mpirun on PATH";
   const fs::path root = fs::path(::testing::TempDir()) / "sweep_mpi";
   fs::remove_all(root);
+  fs::create_directories(root);
+  // A machine whose OpenMPI cannot start two ranks at all (no shared memory, a container without
+  // a usable network stack) says so here, and the test is skipped with its words, not failed.
+  const std::string probe = "OMPI_MCA_rmaps_base_oversubscribe=1 mpirun --allow-run-as-root -np 2 true > " +
+                            (root / "probe").string() + " 2>&1";
+  if (std::system(probe.c_str()) != 0) GTEST_SKIP() << "mpirun cannot start 2 ranks here:\n" << slurp(root / "probe");
   const std::string scene = demcheck::test::tiny_regime(root) + "/scene.yaml";
   std::ofstream(root / "s.yaml") << "sweep: tiny_mpi\nscene: " << scene
                                  << "\nvary:\n  drive.mean_shear_rate: [0.1, 0.2, 0.3, 0.4]\n"
