@@ -20,29 +20,11 @@
 
 #include "core/io/snapshot.hpp"
 
+#include "verification/support/scratch_dir.hpp"
+
 namespace demcheck::testing_io {
 
-// A fresh folder under ::testing::TempDir(), removed when the test ends.
-class ScratchDir {
- public:
-  ScratchDir() {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    path_ = std::filesystem::path(::testing::TempDir()) /
-            ("demcheck_io_" + std::string(info->test_suite_name()) + "_" + info->name() + "_" +
-             std::to_string(::getpid()));
-    std::filesystem::remove_all(path_);
-    std::filesystem::create_directories(path_);
-  }
-  ~ScratchDir() {
-    std::error_code ec;
-    std::filesystem::remove_all(path_, ec);
-  }
-  std::string file(const std::string& name) const { return (path_ / name).string(); }
-  const std::filesystem::path& path() const { return path_; }
-
- private:
-  std::filesystem::path path_;
-};
+using demcheck::test::ScratchDir;  // verification/support/scratch_dir.hpp
 
 // The whole text of a file ("" when it cannot be read).
 inline std::string slurp(const std::string& path) {

@@ -13,33 +13,14 @@
 
 #include "core/lammps/compare.hpp"
 
+#include "verification/support/scratch_dir.hpp"
+
 namespace demcheck::testing_lammps {
 
 constexpr const char* kLmp = "/usr/bin/lmp";
 inline bool have_lmp() { return std::filesystem::exists(kLmp); }
 
-// A fresh folder under ::testing::TempDir(), removed when the test ends (kept when it fails).
-class ScratchDir {
- public:
-  ScratchDir() {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    path_ = std::filesystem::path(::testing::TempDir()) /
-            ("demcheck_lammps_" + std::string(info->test_suite_name()) + "_" + info->name() + "_" +
-             std::to_string(::getpid()));
-    std::filesystem::remove_all(path_);
-    std::filesystem::create_directories(path_);
-  }
-  ~ScratchDir() {
-    if (::testing::Test::HasFailure()) return;  // keep the evidence
-    std::error_code ec;
-    std::filesystem::remove_all(path_, ec);
-  }
-  std::string str() const { return path_.string(); }
-  std::string file(const std::string& name) const { return (path_ / name).string(); }
-
- private:
-  std::filesystem::path path_;
-};
+using demcheck::test::ScratchDir;  // verification/support/scratch_dir.hpp
 
 inline std::string slurp(const std::string& path) {
   std::ifstream in(path);
