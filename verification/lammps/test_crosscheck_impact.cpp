@@ -7,7 +7,6 @@
 
 #include <cmath>
 #include <iostream>
-#include <regex>
 
 #include "core/lammps/compare.hpp"
 #include "core/lammps/run_lammps.hpp"
@@ -234,9 +233,12 @@ TEST(CrosscheckWrongInput, StiffnessInWrongUnitsIsCaughtByTheContactDuration) {
   const CrosscheckReport r = run(kHeadOn, dir, [](LammpsDeck& d) { d.input = replace_pair_coefficient(d.input, 0, "40000"); });
   const CrosscheckRow& t = find_row(r, "contact duration");
   EXPECT_EQ(t.verdict, "FAIL");
-  std::smatch m;
-  ASSERT_TRUE(std::regex_search(t.hint, m, std::regex("stiffness is about ([0-9.]+) times"))) << t.hint;
-  EXPECT_NEAR(std::stod(m[1]), 4.0, 0.1) << t.hint;
+  const std::string lead = "stiffness is about ";
+  const auto at = t.hint.find(lead);
+  ASSERT_NE(at, std::string::npos) << t.hint;
+  const std::string rest = t.hint.substr(at + lead.size());
+  ASSERT_NE(rest.find(" times"), std::string::npos) << t.hint;
+  EXPECT_NEAR(std::stod(rest), 4.0, 0.1) << t.hint;
 }
 
 TEST(CrosscheckWrongInput, FrictionZeroIsCaughtByTheTangentialRebound) {
@@ -306,7 +308,10 @@ TEST(CrosscheckWrongInput, EratePutsTheLeesEdwardsImagesOneStepLate) {
   if (!have_lmp()) GTEST_SKIP() << kLmp << " not installed";
   ScratchDir dir;
   const CrosscheckReport r = run(kThroughLeesEdwards, dir, [](LammpsDeck& d) {
-    d.input = std::regex_replace(d.input, std::regex("xz variable v_le_tilt v_le_rate"), "xz erate 0.5");
+    const std::string tilt = "xz variable v_le_tilt v_le_rate";
+    const auto at = d.input.find(tilt);
+    ASSERT_NE(at, std::string::npos) << "the deck no longer drives the tilt by a variable";
+    d.input.replace(at, tilt.size(), "xz erate 0.5");
   });
   const CrosscheckRow& e = find_row(r, "normal restitution");
   EXPECT_EQ(e.verdict, "FAIL");
