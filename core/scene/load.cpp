@@ -3,6 +3,8 @@
 #include <fstream>
 #include <sstream>
 
+#include <fmt/format.h>
+
 #include "core/scene/scene.hpp"
 #include "core/util/input_error.hpp"
 #include "core/util/yaml_reader.hpp"
@@ -66,6 +68,16 @@ void load_particles(const MapReader& m, Scene& sc) {
       for (int a = 0; a < 3; ++a)
         if (!(sc.dimension == 2 && a == 1) && !(box[1][a] > box[0][a]))
           throw pk->error("region", "expected hi > lo on every axis");
+      // A region reaching out of the domain would place grains outside it (and, far out, overflow
+      // the packing grid's integer cells: found by verification/fuzz).
+      for (int a = 0; a < 3; ++a) {
+        if (sc.dimension == 2 && a == 1) continue;
+        const double dlo = sc.origin[a], dhi = sc.origin[a] + sc.domain[a];
+        if (!(box[0][a] >= dlo && box[1][a] <= dhi))
+          throw pk->error("region", fmt::format("expected a region inside the domain: along {} it spans [{:.6g}, {:.6g}], "
+                                                "the domain [{:.6g}, {:.6g}]",
+                                                "xyz"[a], box[0][a], box[1][a], dlo, dhi));
+      }
       r.finish();
       g.region = box;
     }

@@ -97,6 +97,17 @@ TEST(Scenes, ContradictoryPhysicsIsRefusedWithAReason) {
   EXPECT_NE(msg.find("exactly one"), std::string::npos) << msg;
 }
 
+TEST(Scenes, PackingRegionOutsideTheDomainIsRefusedNamingTheAxis) {
+  // verification/fuzz/crashes/scene-ub-packing-region-outside-domain: grains drawn out to 8.6e111.
+  std::string msg = input_error(replace(kBase, "seed: 3", "seed: 3\n  packing: {region: {lo: [0, 0], hi: [20, 8e111]}}"));
+  EXPECT_NE(msg.find("particles.packing.region"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("along z"), std::string::npos) << msg;
+  msg = input_error(replace(kBase, "seed: 3", "seed: 3\n  packing: {region: {lo: [-1, 0], hi: [20, 10]}}"));
+  EXPECT_NE(msg.find("along x"), std::string::npos) << msg;
+  // The whole domain is a valid region.
+  EXPECT_NO_THROW(load_scene_text(replace(kBase, "seed: 3", "seed: 3\n  packing: {region: {lo: [0, 0], hi: [20, 20]}}"), "s.yaml"));
+}
+
 TEST(Scenes, ImpossiblePackingIsRefusedNamingTheNumbers) {
   Scene sc = load_scene_text(replace(kBase, "count: 100", "count: 1000"), "s.yaml");
   try {
