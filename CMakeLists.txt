@@ -40,6 +40,14 @@ if(DEMCHECK_MPI)
   find_package(MPI COMPONENTS C QUIET)
 endif()
 
+# OpenMP is optional: with it the force and integration loops take `--threads N`, with results
+# bit-identical to one thread (core/util/threads.hpp); without it (e.g. clang without libomp) the
+# core runs on one thread.
+option(DEMCHECK_OPENMP "split the force and integration loops over OpenMP threads when found" ON)
+if(DEMCHECK_OPENMP)
+  find_package(OpenMP COMPONENTS CXX QUIET)
+endif()
+
 # Provenance baked into every output: git revision, compiler and flags.
 execute_process(COMMAND git describe --always --dirty --abbrev=12
                 WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}

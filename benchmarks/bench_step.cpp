@@ -7,7 +7,7 @@
 // constant Lees-Edwards image speed gdot L (gdot ~ 1/L), and report the fitted complexity. At
 // constant gdot the streaming speed at the box edge, and with it the rebuild rate of a skin list,
 // grows like L: the step then costs O(N^(1 + 1/D)) in any code that rebuilds on displacement
-// (docs/benchmarks.md). Not included: run_scene's stability checks and output.
+// (docs/benchmarks.md). BM_StepThreads3d: the same on 1 and 2 threads. Not included: run_scene's stability checks and output.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -19,6 +19,7 @@
 #include "core/integrate/verlet.hpp"
 #include "core/scene/build.hpp"
 #include "core/scene/embedded.hpp"
+#include "core/util/threads.hpp"
 
 namespace {
 
@@ -76,6 +77,14 @@ void run_steps(benchmark::State& state, const std::string& text, const std::stri
 void BM_Step(benchmark::State& state, const char* scene) { run_steps(state, embedded(scene), std::string("embedded:") + scene); }
 void BM_StepScaling3d(benchmark::State& state) { run_steps(state, shear3d(state.range(0)), "shear3d_le(N)"); }
 void BM_StepScaling2d(benchmark::State& state) { run_steps(state, default2d(state.range(0)), "default(N)"); }
+// shear3d_le(N) on range(1) threads (core/util/threads.hpp), timed by the wall clock: the speed-up
+// against N is the ratio of the two thread counts' particle_steps/s in the same run.
+void BM_StepThreads3d(benchmark::State& state) {
+  set_threads(static_cast<int>(state.range(1)));
+  state.counters["threads"] = threads();
+  run_steps(state, shear3d(state.range(0)), "shear3d_le(N)");
+  set_threads(1);
+}
 
 }  // namespace
 
@@ -86,5 +95,7 @@ BENCHMARK_CAPTURE(BM_Step, default2d, "default")->Unit(benchmark::kMicrosecond)-
 BENCHMARK_CAPTURE(BM_Step, shear2d_walls, "shear2d_walls")->Unit(benchmark::kMicrosecond)->MinTime(2.0);
 BENCHMARK(BM_StepScaling3d)->Arg(1000)->Arg(4000)->Arg(8000)->Arg(32000)->Arg(64000)->Arg(128000)
     ->Unit(benchmark::kMicrosecond)->MinTime(1.0)->Complexity();
+BENCHMARK(BM_StepThreads3d)->ArgsProduct({{1000, 4000, 32000}, {1, 2}})->ArgNames({"N", "threads"})
+    ->Unit(benchmark::kMicrosecond)->MinTime(1.0)->UseRealTime();
 BENCHMARK(BM_StepScaling2d)->Arg(1000)->Arg(4000)->Arg(16000)->Arg(64000)
     ->Unit(benchmark::kMicrosecond)->MinTime(1.0)->Complexity();

@@ -54,6 +54,9 @@ target_include_directories(demcheck_core PUBLIC ${CMAKE_SOURCE_DIR} ${CMAKE_BINA
 target_include_directories(demcheck_core SYSTEM PUBLIC ${HDF5_INCLUDE_DIRS})
 target_link_libraries(demcheck_core PUBLIC Eigen3::Eigen ${HDF5_C_LIBRARIES} yaml-cpp::yaml-cpp
                       fmt::fmt nlohmann_json::nlohmann_json)
+if(OpenMP_CXX_FOUND)
+  target_link_libraries(demcheck_core PUBLIC OpenMP::OpenMP_CXX)
+endif()
 if(MPI_C_FOUND)
   target_link_libraries(demcheck_core PUBLIC MPI::MPI_C)
   target_compile_definitions(demcheck_core PRIVATE DEMCHECK_WITH_MPI)  # only sweep_mpi.cpp looks at it

@@ -18,6 +18,7 @@
 #include "core/scene/embedded.hpp"
 #include "core/util/input_error.hpp"
 #include "core/util/provenance.hpp"
+#include "core/util/threads.hpp"
 
 using namespace demcheck;
 
@@ -49,9 +50,13 @@ struct RunFlags {
   std::string out, checkpoint, resume;
   double checkpoint_every = 0;  // time units
   bool no_progress = false;
+  int threads = 1;
 };
 
 int cmd_run(const std::string& scene_path, const RunFlags& f) {
+  if (f.threads > 1 && !threads_available())
+    fmt::print(stderr, "demcheck run: this build has no OpenMP; running on one thread\n");
+  set_threads(f.threads);
   Scene sc = load(scene_path);
   RunOptions opt;
   opt.output_file = f.out;
@@ -94,6 +99,10 @@ int main(int argc, char** argv) {
   run->add_option("--checkpoint", run_flags.checkpoint, "checkpoint file (default: <output stem>.ckpt.h5)");
   run->add_option("--checkpoint-every", run_flags.checkpoint_every, "also write the checkpoint every this much time");
   run->add_option("--resume", run_flags.resume, "continue bit-identically from this checkpoint (same scene)");
+  run->add_option("-j,--threads", run_flags.threads,
+                  "threads of the force and integration loops (0: all processors); the output is bit-identical "
+                  "for every count")
+      ->check(CLI::NonNegativeNumber);
 
   std::string check_path;
   auto* check = app.add_subcommand("check", "validate a scene file without running it");

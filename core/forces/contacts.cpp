@@ -5,6 +5,7 @@
 #include <unordered_map>
 
 #include "core/system/system.hpp"
+#include "core/util/threads.hpp"
 
 namespace demcheck {
 
@@ -15,15 +16,35 @@ class ContactLoop final : public ContactForces {
  public:
   ContactLoop(const Normal& n, const Tangential& t, double wall_y) : normal_(n), tang_(t), wall_y_(wall_y) {}
 
+  // One thread, or a step that collects contacts: apply each pair as it is evaluated. Otherwise
+  // (threads, core/util/threads.hpp) evaluate the pairs in parallel into per-pair buffers, then let
+  // each particle sum its own pairs in ascending pair order -- the order the serial loop adds them
+  // in, so both paths give bit-identical forces whatever the thread count.
   void compute(System& sys, std::vector<SnapshotContact>* collect) override {
-    sys.deepest = System::Deepest{};
     const auto& pairs = sys.list.pairs();
     Vec3* hist = Tangential::kHasHistory ? sys.pair_history.data() : nullptr;
-    for (std::size_t k = 0; k < pairs.size(); ++k) {
-      Vec3 dummy = Vec3::Zero();
-      pair(sys, pairs[k].first, pairs[k].second, hist ? hist[k] : dummy, collect);
+    Deepest deepest;
+    if (collect || !split_loop(sys.particles.size())) {
+      Particles& p = sys.particles;
+      for (std::size_t k = 0; k < pairs.size(); ++k) {
+        Vec3 dummy = Vec3::Zero();
+        const std::size_t i = pairs[k].first, j = pairs[k].second;
+        PairForce c;
+        if (!eval_pair(sys, i, j, hist ? hist[k] : dummy, c)) continue;
+        deepest.offer(c.depth, k);
+        p.f[i] += c.force;
+        p.f[j] -= c.force;
+        if (Tangential::kHasHistory) {
+          p.torque[i] -= p.radius[i] * c.nxf;
+          p.torque[j] -= p.radius[j] * c.nxf;
+        }
+        if (collect) collect->push_back({p.id[i], p.id[j], c.force, c.d, c.delta});
+      }
+    } else {
+      compute_split(sys, hist, deepest);
     }
-    walls(sys, collect);
+    walls(sys, collect, deepest);
+    sys.deepest = deepest.resolve(sys);
     sum_groups(sys);
   }
 
@@ -38,10 +59,11 @@ class ContactLoop final : public ContactForces {
       for (std::size_t j = i + 1; j < p.size(); ++j) {
         auto it = known.find(key(i, j));
         Vec3 h = it == known.end() ? Vec3(Vec3::Zero()) : it->second;
-        pair(sys, i, j, h, nullptr);
+        pair(sys, i, j, h);
       }
     std::vector<std::vector<Vec3>> saved = sys.wall_history;
-    walls(sys, nullptr);
+    Deepest ignored;
+    walls(sys, nullptr, ignored);
     sys.wall_history.swap(saved);
     sum_groups(sys);
   }
@@ -59,24 +81,55 @@ class ContactLoop final : public ContactForces {
     return s.scheme == ContactScheme::Consistent ? s.omega_force[i] : s.particles.omega[i];
   }
 
-  void pair(System& sys, std::size_t i, std::size_t j, Vec3& xi, std::vector<SnapshotContact>* collect) {
-    Particles& p = sys.particles;
+  // What one pair contributes: the force on i (j gets its negative), n x F_t (each particle's
+  // torque is minus its radius times it), and for the watch and the contact output the depth,
+  // separation vector and overlap.
+  struct PairForce {
+    Vec3 force, nxf, d;
+    double depth, delta;
+  };
+
+  // The deepest contact of a pass, found in a fixed order: pairs by index, then walls (wall by
+  // wall, particle by particle). Ties go to the earliest, so per-thread bests merged by this rule
+  // give the serial answer.
+  struct Deepest {
+    double ratio = 0;
+    std::size_t order = 0;
+    void offer(double r, std::size_t at) {
+      if (r > ratio || (r == ratio && r > 0 && at < order)) {
+        ratio = r;
+        order = at;
+      }
+    }
+    void merge(const Deepest& o) { offer(o.ratio, o.order); }
+    System::Deepest resolve(const System& sys) const {
+      if (!(ratio > 0)) return System::Deepest{};
+      const auto& pairs = sys.list.pairs();
+      const Particles& p = sys.particles;
+      if (order < pairs.size()) return {ratio, p.id[pairs[order].first], p.id[pairs[order].second]};
+      const std::size_t at = order - pairs.size(), n = p.size();
+      return {ratio, p.id[at % n], -1 - static_cast<std::int64_t>(at / n)};
+    }
+  };
+
+  // The pair (i, j) with tangential history xi: false (and xi cleared) when the particles do not
+  // touch or are both glued, else its contribution in `out`.
+  bool eval_pair(const System& sys, std::size_t i, std::size_t j, Vec3& xi, PairForce& out) const {
+    const Particles& p = sys.particles;
     int kz = 0;
     const Vec3 d = sys.box.separation(p.x[i], p.x[j], kz);
     const double rs = p.radius[i] + p.radius[j];
     const double r2 = d.squaredNorm();
     if (r2 >= rs * rs) {
       if (Tangential::kHasHistory) xi.setZero();
-      return;
+      return false;
     }
     const bool fi = p.is_free(i), fj = p.is_free(j);
-    if (!fi && !fj) return;  // two glued grains: internal to a rigid wall
+    if (!fi && !fj) return false;  // two glued grains: internal to a rigid wall
     const double r = std::sqrt(r2);
     ContactState s;
     s.n = d / r;
     s.delta = rs - r;
-    const double depth = s.delta / std::min(p.radius[i], p.radius[j]);
-    if (depth > sys.deepest.ratio) sys.deepest = {depth, p.id[i], p.id[j]};
     s.dt = sys.dt;
     s.r_eff = p.radius[i] * p.radius[j] / rs;
     s.m_eff = (fi && fj) ? p.mass[i] * p.mass[j] / (p.mass[i] + p.mass[j]) : (fi ? p.mass[i] : p.mass[j]);
@@ -88,50 +141,152 @@ class ContactLoop final : public ContactForces {
 
     const NormalResult nr = normal_.eval(s);
     const Vec3 ft = tang_.eval(s, nr, xi);
-    const Vec3 force = (nr.fn + (event_weight(sys, s) - 1.0) * nr.jump) * s.n + ft;
-    p.f[i] += force;
-    p.f[j] -= force;
-    if (Tangential::kHasHistory) {
-      const Vec3 nxf = s.n.cross(ft);
-      p.torque[i] -= p.radius[i] * nxf;
-      p.torque[j] -= p.radius[j] * nxf;
-    }
-    if (collect) collect->push_back({p.id[i], p.id[j], force, d, s.delta});
+    out.force = (nr.fn + (event_weight(sys, s) - 1.0) * nr.jump) * s.n + ft;
+    if (Tangential::kHasHistory) out.nxf = s.n.cross(ft);
+    out.d = d;
+    out.delta = s.delta;
+    out.depth = s.delta / std::min(p.radius[i], p.radius[j]);
+    return true;
   }
 
-  void walls(System& sys, std::vector<SnapshotContact>* collect) {
-    Particles& p = sys.particles;
-    for (std::size_t w = 0; w < sys.walls.size(); ++w) {
-      PlaneWall& wall = sys.walls[w];
-      wall.force.setZero();
-      Vec3* hist = Tangential::kHasHistory ? sys.wall_history[w].data() : nullptr;
-      for (std::size_t i = 0; i < p.size(); ++i) {
-        if (!p.is_free(i)) continue;
-        const double h = wall.distance(p.x[i]);
-        if (h >= p.radius[i]) {
-          if (hist) hist[i].setZero();
-          continue;
-        }
-        ContactState s;
-        s.n = wall.normal;
-        s.delta = p.radius[i] - h;
-        if (s.delta / p.radius[i] > sys.deepest.ratio)
-          sys.deepest = {s.delta / p.radius[i], p.id[i], -1 - static_cast<std::int64_t>(w)};
-        s.dt = sys.dt;
-        s.r_eff = p.radius[i];
-        s.m_eff = p.mass[i];
-        s.v_force = vf(sys, i) - wall.velocity - (p.radius[i] * wf(sys, i)).cross(s.n);
-        s.v_incr = p.v[i] - wall.velocity - (p.radius[i] * p.omega[i]).cross(s.n);
+  // The threaded pair pass: evaluate into buf_ (one slot per pair, in parallel; each history is
+  // its pair's own), then gather per particle over its pairs in ascending order (in parallel; each
+  // particle writes only itself).
+  void compute_split(System& sys, Vec3* hist, Deepest& deepest) {
+    const auto& pairs = sys.list.pairs();
+    const std::size_t np = pairs.size(), n = sys.particles.size();
+    if (incident_version_ != sys.list.version() || incident_start_.size() != n + 1) index_pairs(sys);
+    buf_.resize(np);
+    live_.resize(np);
+#ifdef _OPENMP
+#pragma omp parallel
+#endif
+    {
+      Deepest mine;
+#ifdef _OPENMP
+#pragma omp for schedule(static) nowait
+#endif
+      for (std::size_t k = 0; k < np; ++k) {
         Vec3 dummy = Vec3::Zero();
-        const NormalResult nr = eval_wall(s);
-        const Vec3 ft = tang_.eval(s, nr, hist ? hist[i] : dummy);
-        const Vec3 force = (nr.fn + (event_weight(sys, s) - 1.0) * nr.jump) * s.n + ft;
-        p.f[i] += force;
-        wall.force -= force;
-        if (Tangential::kHasHistory) p.torque[i] -= p.radius[i] * s.n.cross(ft);
-        if (collect) collect->push_back({p.id[i], -1 - static_cast<std::int64_t>(w), force, h * s.n, s.delta});
+        live_[k] = eval_pair(sys, pairs[k].first, pairs[k].second, hist ? hist[k] : dummy, buf_[k]);
+        if (live_[k]) mine.offer(buf_[k].depth, k);
+      }
+#ifdef _OPENMP
+#pragma omp critical(demcheck_deepest)
+#endif
+      deepest.merge(mine);
+    }
+    Particles& p = sys.particles;
+    DEMCHECK_PARALLEL_FOR(n)
+    for (std::size_t i = 0; i < n; ++i) {
+      for (std::uint32_t e = incident_start_[i]; e < incident_start_[i + 1]; ++e) {
+        const std::uint32_t k = incident_[e] >> 1;
+        if (!live_[k]) continue;
+        if (incident_[e] & 1u) p.f[i] -= buf_[k].force;
+        else p.f[i] += buf_[k].force;
+        if (Tangential::kHasHistory) p.torque[i] -= p.radius[i] * buf_[k].nxf;
       }
     }
+  }
+
+  // For each particle, its pairs in ascending order, as 2 k (first of the pair) or 2 k + 1
+  // (second); rebuilt when the list changes.
+  void index_pairs(const System& sys) {
+    const auto& pairs = sys.list.pairs();
+    const std::size_t n = sys.particles.size();
+    incident_start_.assign(n + 1, 0);
+    for (const Pair& q : pairs) {
+      ++incident_start_[q.first + 1];
+      ++incident_start_[q.second + 1];
+    }
+    for (std::size_t i = 0; i < n; ++i) incident_start_[i + 1] += incident_start_[i];
+    incident_.resize(2 * pairs.size());
+    std::vector<std::uint32_t> fill(incident_start_.begin(), incident_start_.end() - 1);
+    for (std::size_t k = 0; k < pairs.size(); ++k) {
+      incident_[fill[pairs[k].first]++] = static_cast<std::uint32_t>(2 * k);
+      incident_[fill[pairs[k].second]++] = static_cast<std::uint32_t>(2 * k + 1);
+    }
+    incident_version_ = sys.list.version();
+  }
+
+  // The reference path's pair: evaluated and applied at once.
+  void pair(System& sys, std::size_t i, std::size_t j, Vec3& xi) {
+    PairForce c;
+    if (!eval_pair(sys, i, j, xi, c)) return;
+    Particles& p = sys.particles;
+    p.f[i] += c.force;
+    p.f[j] -= c.force;
+    if (Tangential::kHasHistory) {
+      p.torque[i] -= p.radius[i] * c.nxf;
+      p.torque[j] -= p.radius[j] * c.nxf;
+    }
+  }
+
+  // Particle-wall contacts, wall by wall. Each particle's force is evaluated (in parallel when the
+  // loop is split: a particle and its wall history are its own) into wall_buf_, then added to the
+  // particle and summed onto the wall in particle order, as one thread would.
+  void walls(System& sys, std::vector<SnapshotContact>* collect, Deepest& deepest) {
+    Particles& p = sys.particles;
+    const std::size_t n = p.size(), base = sys.list.pairs().size();
+    wall_buf_.resize(n);
+    wall_live_.resize(n);
+    for (std::size_t w = 0; w < sys.walls.size(); ++w) {
+      Wall& wall = sys.walls[w];
+      wall.force.setZero();
+      Vec3* hist = Tangential::kHasHistory ? sys.wall_history[w].data() : nullptr;
+      const bool split = !collect && split_loop(n);
+#ifdef _OPENMP
+#pragma omp parallel if (split)
+#endif
+      {
+        Deepest mine;
+#ifdef _OPENMP
+#pragma omp for schedule(static) nowait
+#endif
+        for (std::size_t i = 0; i < n; ++i) {
+          wall_live_[i] = p.is_free(i) && eval_wall_contact(sys, wall, i, hist, wall_buf_[i]);
+          if (wall_live_[i]) mine.offer(wall_buf_[i].depth, base + w * n + i);
+        }
+#ifdef _OPENMP
+#pragma omp critical(demcheck_deepest)
+#endif
+        deepest.merge(mine);
+      }
+      for (std::size_t i = 0; i < n; ++i) {
+        if (!wall_live_[i]) continue;
+        const PairForce& c = wall_buf_[i];
+        p.f[i] += c.force;
+        wall.force -= c.force;
+        if (Tangential::kHasHistory) p.torque[i] -= p.radius[i] * c.nxf;
+        if (collect) collect->push_back({p.id[i], -1 - static_cast<std::int64_t>(w), c.force, c.d, c.delta});
+      }
+    }
+  }
+
+  bool eval_wall_contact(const System& sys, const Wall& wall, std::size_t i, Vec3* hist, PairForce& out) const {
+    const Particles& p = sys.particles;
+    const double h = wall.distance(p.x[i]);
+    if (h >= p.radius[i]) {
+      if (hist) hist[i].setZero();
+      return false;
+    }
+    ContactState s;
+    s.n = wall.normal;
+    s.delta = p.radius[i] - h;
+    s.dt = sys.dt;
+    s.r_eff = p.radius[i];
+    s.m_eff = p.mass[i];
+    s.v_force = vf(sys, i) - wall.velocity - (p.radius[i] * wf(sys, i)).cross(s.n);
+    s.v_incr = p.v[i] - wall.velocity - (p.radius[i] * p.omega[i]).cross(s.n);
+    Vec3 dummy = Vec3::Zero();
+    const NormalResult nr = eval_wall(s);
+    const Vec3 ft = tang_.eval(s, nr, hist ? hist[i] : dummy);
+    out.force = (nr.fn + (event_weight(sys, s) - 1.0) * nr.jump) * s.n + ft;
+    if (Tangential::kHasHistory) out.nxf = s.n.cross(ft);
+    out.d = h * s.n;
+    out.delta = s.delta;
+    out.depth = s.delta / p.radius[i];
+    return true;
   }
 
   // Sub-step event correction (Consistent scheme). Velocity Verlet applies the force of step n+1
@@ -163,6 +318,11 @@ class ContactLoop final : public ContactForces {
   Normal normal_;
   Tangential tang_;
   double wall_y_;
+  // Scratch of the threaded and wall passes (kept between steps to avoid reallocating).
+  std::vector<PairForce> buf_, wall_buf_;
+  std::vector<std::uint8_t> live_, wall_live_;
+  std::vector<std::uint32_t> incident_start_, incident_;
+  std::uint64_t incident_version_ = ~std::uint64_t{0};
 };
 
 template <class Normal>

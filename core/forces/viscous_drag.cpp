@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "core/system/system.hpp"
+#include "core/util/threads.hpp"
 
 namespace demcheck {
 
@@ -25,6 +26,7 @@ double affine_flow_x(const System& s, double z) {
 void ViscousDrag::apply(System& s) {
   Particles& p = s.particles;
   const double omega_f = 0.5 * imposed_shear_rate(s);
+  DEMCHECK_PARALLEL_FOR(p.size())
   for (std::size_t i = 0; i < p.size(); ++i) {
     if (!p.is_free(i)) continue;
     const double d = 2.0 * p.radius[i];

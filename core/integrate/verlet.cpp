@@ -2,6 +2,7 @@
 #include "core/integrate/verlet.hpp"
 
 #include "core/integrate/wall_drive.hpp"
+#include "core/util/threads.hpp"
 
 namespace demcheck {
 
@@ -23,6 +24,7 @@ void VelocityVerlet::refresh_neighbors(bool force) {
 
 void VelocityVerlet::compute_forces(std::vector<SnapshotContact>* collect) {
   Particles& p = sys_.particles;
+  DEMCHECK_PARALLEL_FOR(p.size())
   for (std::size_t i = 0; i < p.size(); ++i) {
     p.f[i].setZero();
     p.torque[i].setZero();
@@ -56,6 +58,7 @@ void VelocityVerlet::step(std::vector<SnapshotContact>* collect) {
   const std::size_t n = p.size();
   kick_walls(s, h);
   apply_shear_drive(s);
+  DEMCHECK_PARALLEL_FOR(n)
   for (std::size_t i = 0; i < n; ++i) {
     if (p.is_free(i)) {
       p.v[i] += h * p.inv_mass[i] * p.f[i];
@@ -66,7 +69,7 @@ void VelocityVerlet::step(std::vector<SnapshotContact>* collect) {
     }
     p.x[i] += dt * p.v[i];
   }
-  for (PlaneWall& w : s.walls) w.point += dt * w.velocity;
+  for (Wall& w : s.walls) w.point += dt * w.velocity;
   advance_walls(s, dt);
   s.box.advance(dt);
   s.list.advance_offset(s.box.le_velocity() * dt);
@@ -76,6 +79,7 @@ void VelocityVerlet::step(std::vector<SnapshotContact>* collect) {
   refresh_neighbors(false);
   if (s.scheme == ContactScheme::Consistent) {
     // v(n+1) ~ v(n+1/2) + dt/2 (2 F(n) - F(n-1)) / m: the forces of the previous step are still in f.
+    DEMCHECK_PARALLEL_FOR(n)
     for (std::size_t i = 0; i < n; ++i) {
       s.v_force[i] = p.v[i] + h * p.inv_mass[i] * (2.0 * p.f[i] - s.f_prev[i]);
       s.omega_force[i] = p.omega[i] + h * p.inv_inertia[i] * (2.0 * p.torque[i] - s.t_prev[i]);
@@ -87,6 +91,7 @@ void VelocityVerlet::step(std::vector<SnapshotContact>* collect) {
   }
   compute_forces(collect);
 
+  DEMCHECK_PARALLEL_FOR(n)
   for (std::size_t i = 0; i < n; ++i) {
     if (!p.is_free(i)) continue;
     p.v[i] += h * p.inv_mass[i] * p.f[i];

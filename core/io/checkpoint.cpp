@@ -65,7 +65,7 @@ void write_checkpoint(const std::string& path, const std::string& scene_text, co
                                    g.force.z(), g.z});
     put(r, "groups", groups, 7);
     std::vector<double> walls;
-    for (const PlaneWall& w : s.walls)
+    for (const Wall& w : s.walls)
       walls.insert(walls.end(), {w.point.x(), w.point.y(), w.point.z(), w.velocity.x(), w.velocity.y(),
                                  w.velocity.z(), w.force.x(), w.force.y(), w.force.z()});
     put(r, "walls", walls, 9);

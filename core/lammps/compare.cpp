@@ -284,7 +284,7 @@ CrosscheckReport crosscheck_lammps(const Scene& sc0, const CrosscheckOptions& o)
   for (std::size_t i = 0; i < ps.size(); ++i) v_ref = std::max(v_ref, ps.v[i].norm());
   v_ref = std::max(v_ref, 0.5 * std::fabs(sys.box.le_velocity()));
   for (const RigidGroup& gr : sys.groups) v_ref = std::max(v_ref, gr.velocity.norm());
-  for (const PlaneWall& w : sys.walls) v_ref = std::max(v_ref, w.velocity.norm());
+  for (const Wall& w : sys.walls) v_ref = std::max(v_ref, w.velocity.norm());
   const double d = 2.0 * ps.max_radius();
   if (sc0.gravity) v_ref = std::max(v_ref, std::sqrt(sc0.gravity->norm() * d));
   if (!(v_ref > 0)) v_ref = 1.0;

@@ -150,7 +150,7 @@ LammpsDeck translate_to_lammps(const Scene& sc, const TranslateOptions& opt) {
   if (any_glued) line("fix freeze glued freeze  # m_eff = m_free for free-glued pairs, as in the core");
   const std::string wall_style = q.pair_style == "gran/hooke/history" ? "hooke/history" : "hertz/history";
   for (std::size_t k = 0; k < s.walls.size(); ++k) {
-    const PlaneWall& w = s.walls[k];
+    const Wall& w = s.walls[k];
     int axis = 0;
     for (int a = 0; a < 3; ++a)
       if (w.normal[a] != 0) axis = a;

@@ -243,7 +243,7 @@ void check_expressible(const Scene& sc, const System& s) {
       ++glued;
       continue;
     }
-    const PlaneWall& pw = s.walls[static_cast<std::size_t>(plane++)];
+    const Wall& pw = s.walls[static_cast<std::size_t>(plane++)];
     int axis = -1, nonzero = 0;
     for (int a = 0; a < 3; ++a)
       if (pw.normal[a] != 0) axis = a, ++nonzero;

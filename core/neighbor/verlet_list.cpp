@@ -5,6 +5,8 @@
 #include <cmath>
 #include <unordered_map>
 
+#include "core/util/threads.hpp"
+
 namespace demcheck {
 
 namespace {
@@ -60,6 +62,7 @@ void VerletList::build(const Box& box, const std::vector<Vec3>& x, const std::ve
       }
   }
   pairs_.swap(fresh);
+  ++version_;
   if (keep_reference) return;
   x_at_build_ = x;
   le_shift_ = 0.0;
@@ -68,13 +71,18 @@ void VerletList::build(const Box& box, const std::vector<Vec3>& x, const std::ve
 
 bool VerletList::needs_rebuild(const Box& /*box*/, const std::vector<Vec3>& x) const {
   if (x.size() != x_at_build_.size()) return true;
+  // The largest displacement: max is exact, so the split loop gives the serial answer.
   double max2 = 0;
+  bool broken = false;  // max(a, NaN) would keep a and skip a broken particle
+#ifdef _OPENMP
+#pragma omp parallel for schedule(static) reduction(max : max2) reduction(|| : broken) if (split_loop(x.size()))
+#endif
   for (std::size_t i = 0; i < x.size(); ++i) {
     const double d2 = (x[i] - x_at_build_[i]).squaredNorm();
-    if (!std::isfinite(d2)) return true;  // max(a, NaN) would keep a and skip a broken particle
-    max2 = std::max(max2, d2);
+    if (!std::isfinite(d2)) broken = true;
+    else max2 = std::max(max2, d2);
   }
-  return 2.0 * std::sqrt(max2) + std::fabs(le_shift_) > skin_;
+  return broken || 2.0 * std::sqrt(max2) + std::fabs(le_shift_) > skin_;
 }
 
 std::vector<Pair> brute_force_contacts(const Box& box, const std::vector<Vec3>& x,

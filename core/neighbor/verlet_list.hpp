@@ -33,6 +33,9 @@ class VerletList {
   const std::vector<Pair>& pairs() const { return pairs_; }
   double skin() const { return skin_; }
   long builds() const { return builds_; }
+  // Changes whenever pairs() may have changed (every build, also in brute-force mode, and restore):
+  // what a cache of per-pair data compares against.
+  std::uint64_t version() const { return version_; }
   double accumulated_offset() const { return le_shift_; }
   void advance_offset(double ds) { le_shift_ += ds; }
 
@@ -44,6 +47,7 @@ class VerletList {
     x_at_build_ = std::move(x_at_build);
     le_shift_ = le_shift;
     builds_ = builds;
+    ++version_;
   }
 
  private:
@@ -52,6 +56,7 @@ class VerletList {
   std::vector<Vec3> x_at_build_;
   double le_shift_ = 0.0;  // Lees-Edwards offset travelled since the last build (not wrapped)
   long builds_ = 0;
+  std::uint64_t version_ = 0;
   CellList cells_;
 };
 

@@ -269,7 +269,7 @@ System build_system(const Scene& sc, TimestepInfo* out) {
   s.model = make_contact_model(sc.normal, sc.tangential, d);
   for (const WallSpec& w : sc.walls)
     if (w.type == "plane") {
-      PlaneWall pw;
+      Wall pw;
       pw.name = w.name;
       pw.normal = w.normal;
       pw.point = w.point;

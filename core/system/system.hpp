@@ -52,7 +52,7 @@ struct System {
     int bottom = -1, top = -1;
     bool active() const { return bottom >= 0 && top >= 0; }
   } drive;
-  std::vector<PlaneWall> walls;
+  std::vector<Wall> walls;
   ContactModel model;
   ContactScheme scheme = ContactScheme::Consistent;
   NeighborMode neighbor_mode = NeighborMode::Verlet;

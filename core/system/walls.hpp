@@ -9,7 +9,7 @@
 
 namespace demcheck {
 
-struct PlaneWall {
+struct Wall {
   std::string name;
   Vec3 normal = Vec3::UnitZ();  // unit normal into the domain
   Vec3 point = Vec3::Zero();    // a point on the plane

@@ -3,7 +3,10 @@
 
 #include <unistd.h>
 
+#include <string>
+
 #include "core/provenance_build.hpp"
+#include "core/util/threads.hpp"
 
 namespace demcheck {
 
@@ -16,7 +19,7 @@ std::map<std::string, std::string> provenance() {
           {"cxx_flags", DEMCHECK_CXX_FLAGS},
           {"build_type", DEMCHECK_BUILD_TYPE},
           {"host", host},
-          {"threads", "1"}};
+          {"threads", std::to_string(threads())}};
 }
 
 }  // namespace demcheck

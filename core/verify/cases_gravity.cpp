@@ -23,7 +23,7 @@ struct Floor {
     s.box.length = Vec3(2e6, s.dimension == 2 ? 1.0 : 2e6, 1e6);
     s.model = linear_model(k, e, mu, clip);
     add_particle(s.particles, Vec3(0, 0, z0), 0.5, 1.0, shape, -1, v0);
-    s.walls.push_back(PlaneWall{});
+    s.walls.push_back(Wall{});
     s.walls[0].name = "floor";
     s.terms.push_back(std::make_unique<Gravity>(g));
     s.list = VerletList(0.1);

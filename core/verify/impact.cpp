@@ -37,7 +37,7 @@ ImpactResult run_impact(const ImpactSetup& u) {
   if (u.wall) {
     add_particle(s.particles, Vec3(0, 0, u.r1 + gap), u.r1, u.rho1, u.shape, -1,
                  Vec3(u.tangential_speed, 0, -u.normal_speed), u.omega1);
-    PlaneWall w;
+    Wall w;
     w.name = "floor";
     s.walls.push_back(w);
   } else {

@@ -1,24 +1,29 @@
 // SPDX-License-Identifier: MIT
-// The same binary, scene and seed give bit-identical H5MD particle data (design.md §4); a
-// different seed gives a different packing.
+// The same binary, scene and seed give bit-identical H5MD particle data (design.md §4), whatever
+// the thread count (core/util/threads.hpp); a different seed gives a different packing.
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <string>
+#include <utility>
 
 #include "core/integrate/run.hpp"
 #include "core/io/h5md_reader.hpp"
 #include "core/scene/embedded.hpp"
+#include "core/util/threads.hpp"
 
 using namespace demcheck;
 
 namespace {
-std::vector<Snapshot> run_to(const std::string& text, const std::string& path) {
+std::vector<Snapshot> run_to(const std::string& text, const std::string& path, int threads = 1) {
+  set_threads(threads);
   RunOptions o;
   o.progress = false;
   o.output_file = path;
   Scene sc = load_scene_text(text, "det.yaml");
   sc.xdmf = false;
   run_scene(sc, o);
+  set_threads(1);
   return read_h5md(path);
 }
 const char* kScene = R"(scene: det
@@ -56,4 +61,87 @@ TEST(Determinism, SameSceneAndSeedGiveBitIdenticalOutput) {
   }
   EXPECT_GT(contacts, 0u) << "no contacts: the comparison would miss the force loop";
   EXPECT_NE(a.back().position, c.back().position) << "the seed must matter";
+}
+
+namespace {
+// Every frame equal byte for byte: positions, velocities, spins, and the contact forces. Returns
+// the number of contacts compared; reports only the first difference (the arrays are long).
+std::size_t expect_same_frames(const std::vector<Snapshot>& a, const std::vector<Snapshot>& b, const std::string& what) {
+  EXPECT_EQ(a.size(), b.size()) << what;
+  std::size_t contacts = 0;
+  for (std::size_t k = 0; k < std::min(a.size(), b.size()); ++k) {
+    const auto first_diff = [](const std::vector<Vec3>& u, const std::vector<Vec3>& v) -> long {
+      if (u.size() != v.size()) return 0;
+      for (std::size_t i = 0; i < u.size(); ++i)
+        if (u[i] != v[i]) return static_cast<long>(i);
+      return -1;
+    };
+    for (const auto& [field, d] : {std::pair<const char*, long>{"position", first_diff(a[k].position, b[k].position)},
+                                   {"velocity", first_diff(a[k].velocity, b[k].velocity)},
+                                   {"omega", first_diff(a[k].omega, b[k].omega)}})
+      if (d >= 0) {
+        ADD_FAILURE() << what << ": frame " << k << " differs first in " << field << " of particle " << d;
+        return contacts;
+      }
+    if (a[k].contacts.size() != b[k].contacts.size()) {
+      ADD_FAILURE() << what << ": frame " << k << " has " << a[k].contacts.size() << " against " << b[k].contacts.size() << " contacts";
+      return contacts;
+    }
+    for (std::size_t q = 0; q < a[k].contacts.size(); ++q)
+      if (a[k].contacts[q].force != b[k].contacts[q].force) {
+        ADD_FAILURE() << what << ": frame " << k << " differs first in the force of contact " << q;
+        return contacts;
+      }
+    contacts += a[k].contacts.size();
+  }
+  return contacts;
+}
+
+// The golden 2D shear cell (glued rough walls, pressure-controlled damped top wall, history
+// contacts) with the viscous drag of the suspensions, shortened: every threaded loop of a step
+// (kick, drift, skin check, pair pass and gather, drag) is exercised, and the contact-collecting
+// output steps go through the one-thread path in between.
+std::string wall_cell() {
+  std::string t;
+  for (const auto& e : embedded_scenes())
+    if (e.name == "golden_dry_shear_2d_ci") t = e.text;
+  EXPECT_FALSE(t.empty());
+  t.replace(t.find("duration: 100"), 13, "duration: 6");
+  t.replace(t.find("every: 0.5"), 10, "every: 1.0");
+  return t + "forces: [{viscous_drag: {viscosity: 0.1}}]\n";
+}
+
+// 3D Hertz spheres settling under gravity onto a plane floor with a moving plane lid: the threaded
+// particle-wall pass and its ordered sum onto the walls.
+const char* kSettling = R"(scene: settle3d
+dimension: 3
+domain: {size: [14, 14, 14], periodic: [x, y]}
+particles: {count: 700, diameter: {mean: 1.0, spread: 0.1}, seed: 4, initial_velocity: {temperature: 0.1}}
+contact:
+  normal: {law: hertz, stiffness: 20000, restitution: 0.5}
+  tangential: {law: history, friction: 0.5}
+forces: [{gravity: [0, 0, -1]}]
+walls:
+  - {type: plane, name: floor, normal: [0, 0, 1], point: [0, 0, 0]}
+  - {type: plane, name: lid, normal: [0, 0, -1], point: [0, 0, 14], velocity: [0.2, 0, 0]}
+time: {dt_over_tc: 0.02, duration: 6}
+output: {every: 1.0, contacts: true}
+)";
+}  // namespace
+
+TEST(Determinism, ThreadCountDoesNotChangeTheOutput) {
+  if (!threads_available()) GTEST_SKIP() << "built without OpenMP: one thread only";
+  ASSERT_GE(1000u, kParallelMinimum) << "the scenes must be large enough for the loops to split";
+  const std::string dir = ::testing::TempDir();
+  for (const auto& [name, text] : {std::pair<std::string, std::string>{"wall cell", wall_cell()},
+                                   std::pair<std::string, std::string>{"settling", kSettling}}) {
+    const auto one = run_to(text, dir + "/thr_1.h5", 1);
+    ASSERT_GT(one.size(), 4u) << name;
+    for (int n : {2, 3}) {
+      const auto many = run_to(text, dir + "/thr_n.h5", n);
+      const std::string what = name + ", " + std::to_string(n) + " threads";
+      EXPECT_GT(expect_same_frames(one, many, what), 0u) << "no contacts: the comparison would miss the force loop";
+    }
+    EXPECT_NE(one.front().position, one.back().position) << name << ": the particles must move";
+  }
 }

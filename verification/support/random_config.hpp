@@ -43,7 +43,7 @@ inline System random_system(const ConfigOptions& o) {
                  -1, v, w);
   }
   if (!o.periodic_z) {
-    PlaneWall lo, hi;
+    Wall lo, hi;
     lo.normal = Vec3::UnitZ();
     lo.point = Vec3(0, 0, 0.2);
     hi.normal = -Vec3::UnitZ();
