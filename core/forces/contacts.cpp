@@ -265,19 +265,20 @@ class ContactLoop final : public ContactForces {
 
   bool eval_wall_contact(const System& sys, const Wall& wall, std::size_t i, Vec3* hist, PairForce& out) const {
     const Particles& p = sys.particles;
-    const double h = wall.distance(p.x[i]);
+    ContactState s;
+    const double h = wall.distance(p.x[i], s.n);
     if (h >= p.radius[i]) {
       if (hist) hist[i].setZero();
       return false;
     }
-    ContactState s;
-    s.n = wall.normal;
     s.delta = p.radius[i] - h;
     s.dt = sys.dt;
     s.r_eff = p.radius[i];
     s.m_eff = p.mass[i];
-    s.v_force = vf(sys, i) - wall.velocity - (p.radius[i] * wf(sys, i)).cross(s.n);
-    s.v_incr = p.v[i] - wall.velocity - (p.radius[i] * p.omega[i]).cross(s.n);
+    // The wall's material velocity at the surface point under the grain (a turning wall slides).
+    const Vec3 vw = wall.rotates() ? wall.surface_velocity(p.x[i] - h * s.n) : wall.velocity;
+    s.v_force = vf(sys, i) - vw - (p.radius[i] * wf(sys, i)).cross(s.n);
+    s.v_incr = p.v[i] - vw - (p.radius[i] * p.omega[i]).cross(s.n);
     Vec3 dummy = Vec3::Zero();
     const NormalResult nr = eval_wall(s);
     const Vec3 ft = tang_.eval(s, nr, hist ? hist[i] : dummy);

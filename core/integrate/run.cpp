@@ -46,7 +46,8 @@ double speed_limit(const Scene& sc, const System& s) {
   double v = 0;
   for (const Vec3& vi : s.particles.v) v = std::max(v, vi.norm());
   v = std::max(v, std::fabs(s.box.le_velocity()));
-  for (const auto& w : s.walls) v = std::max(v, w.velocity.norm());
+  for (const auto& w : s.walls)
+    v = std::max(v, w.velocity.norm() + w.omega.norm() * (w.radius + s.box.length.norm()));
   for (const auto& g : s.groups) v = std::max(v, g.velocity.norm());
   if (sc.gravity) v = std::max(v, std::sqrt(sc.gravity->norm() * s.box.length.maxCoeff()));
   if (v == 0) v = 1.0;

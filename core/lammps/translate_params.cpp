@@ -244,6 +244,14 @@ void check_expressible(const Scene& sc, const System& s) {
       continue;
     }
     const Wall& pw = s.walls[static_cast<std::size_t>(plane++)];
+    if (pw.shape == Wall::Shape::Cylinder)
+      throw TranslateError(key + ".type",
+                           "a cylinder wall (a drum) is not translated yet: LAMMPS would need fix wall/gran/region on a "
+                           "region cylinder with its rotation; this translator writes flat fix wall/gran walls only");
+    if (pw.rotates())
+      throw TranslateError(key + ".rotation_rate",
+                           "a turning plane wall: fix wall/gran can only translate or wiggle a flat wall, not turn it "
+                           "about its normal");
     int axis = -1, nonzero = 0;
     for (int a = 0; a < 3; ++a)
       if (pw.normal[a] != 0) axis = a, ++nonzero;

@@ -15,6 +15,26 @@ namespace demcheck {
 
 namespace {
 
+// The plane and cylinder walls of the scene (glued walls are rigid groups of grains instead).
+std::vector<Wall> rigid_walls(const Scene& sc) {
+  std::vector<Wall> out;
+  for (const WallSpec& w : sc.walls) {
+    if (w.type != "plane" && w.type != "cylinder") continue;
+    Wall rw;
+    rw.name = w.name;
+    rw.shape = w.type == "plane" ? Wall::Shape::Plane : Wall::Shape::Cylinder;
+    rw.normal = w.normal;
+    rw.point = w.point;
+    rw.radius = w.radius;
+    rw.velocity = w.velocity;
+    rw.omega = w.rotation_rate * w.normal;
+    rw.center = w.center;
+    out.push_back(rw);
+  }
+  return out;
+}
+
+
 double mean_diameter(const Scene& sc) {
   if (sc.particles.generate) return sc.particles.generate->mean_diameter;
   double s = 0;
@@ -162,6 +182,14 @@ void add_particles(const Scene& sc, System& s) {
     req.hi = (*g.region)[1];
   }
   req.radii = draw_radii(g, g.count, rng);
+  // No grain starts touching a plane or cylinder wall (a drum is filled inside its cylinder).
+  const std::vector<Wall> walls = rigid_walls(sc);
+  if (!walls.empty())
+    req.admissible = [&walls](const Vec3& x, double r) {
+      for (const Wall& w : walls)
+        if (!(w.distance(x) >= r)) return false;
+      return true;
+    };
   if (g.method == "lattice")  // large-first helps sequential addition only; a lattice must not grade sizes
     for (std::size_t k = req.radii.size(); k > 1; --k)
       std::swap(req.radii[k - 1], req.radii[static_cast<std::size_t>(rng.uniform() * static_cast<double>(k))]);
@@ -267,15 +295,7 @@ System build_system(const Scene& sc, TimestepInfo* out) {
     }
   }
   s.model = make_contact_model(sc.normal, sc.tangential, d);
-  for (const WallSpec& w : sc.walls)
-    if (w.type == "plane") {
-      Wall pw;
-      pw.name = w.name;
-      pw.normal = w.normal;
-      pw.point = w.point;
-      pw.velocity = w.velocity;
-      s.walls.push_back(pw);
-    }
+  s.walls = rigid_walls(sc);
   if (sc.gravity) s.terms.push_back(std::make_unique<Gravity>(*sc.gravity));
   if (sc.fluid_viscosity > 0) s.terms.push_back(std::make_unique<ViscousDrag>(sc.fluid_viscosity));
   s.scheme = sc.scheme == "lammps" ? ContactScheme::Lammps : ContactScheme::Consistent;

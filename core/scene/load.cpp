@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 // Scene YAML -> Scene, with every error pointing at file:line:column and the key (design.md §5).
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
@@ -162,14 +163,32 @@ void load_domain(const MapReader& m, Scene& sc) {
 void load_walls(const MapReader& root, Scene& sc) {
   for (const MapReader& w : root.list_of_maps("walls")) {
     WallSpec ws;
-    ws.type = w.choice("type", {"plane", "glued"});
+    ws.type = w.choice("type", {"plane", "cylinder", "glued"});
     ws.name = w.optional<std::string>("name", ws.type + std::to_string(sc.walls.size()));
     ws.velocity = read_vec_or(w, "velocity", sc.dimension, Vec3::Zero());
-    if (ws.type == "plane") {
-      ws.normal = read_vec(w, "normal", sc.dimension);
-      if (ws.normal.norm() == 0) throw w.error("normal", "expected a non-zero normal");
+    if (ws.type == "plane" || ws.type == "cylinder") {
+      const std::string dir = ws.type == "plane" ? "normal" : "axis";
+      // In 2D the flow plane is x-z: a cylinder (a drum of disks) has its axis along y.
+      const bool implicit_axis = ws.type == "cylinder" && sc.dimension == 2;
+      if (implicit_axis && w.has("axis")) throw w.error("axis", "a 2D cylinder's axis is y, normal to the x-z plane: leave 'axis' out");
+      ws.normal = implicit_axis ? Vec3(Vec3::UnitY()) : read_vec(w, dir, sc.dimension);
+      if (ws.normal.norm() == 0) throw w.error(dir, "expected a non-zero " + dir);
       ws.normal.normalize();
       ws.point = read_vec(w, "point", sc.dimension);
+      ws.center = ws.point;
+      if (ws.type == "cylinder") {
+        ws.radius = w.positive<double>("radius");
+      }
+      if (w.has("rotation_rate")) {
+        ws.rotation_rate = w.required<double>("rotation_rate");
+        if (!std::isfinite(ws.rotation_rate)) throw w.error("rotation_rate", "expected a finite number");
+        if (w.has("velocity") && ws.velocity.norm() > 0)
+          throw w.error("rotation_rate", "a wall either translates (velocity) or turns about its axis (rotation_rate), not both");
+      }
+      if (ws.type == "plane" && w.has("center")) {
+        if (ws.rotation_rate == 0) throw w.error("center", "a rotation centre only matters with 'rotation_rate'");
+        ws.center = read_vec(w, "center", sc.dimension);
+      }
     } else {
       ws.side = w.choice("side", {"bottom", "top"});
       ws.thickness = w.positive_or<double>("thickness", 3.0);

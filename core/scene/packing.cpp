@@ -131,7 +131,14 @@ std::vector<Vec3> place_particles(const Box& box, const PackingRequest& req, Ran
     for (long iz = 0; iz < n[2] && out.size() < req.radii.size(); ++iz)
       for (long iy = 0; iy < n[1] && out.size() < req.radii.size(); ++iy)
         for (long ix = 0; ix < n[0] && out.size() < req.radii.size(); ++ix)
-          out.emplace_back(lo[0] + ix * s, req.dimension == 2 ? 0.0 : lo[1] + iy * s, lo[2] + iz * s);
+        {
+          const Vec3 x(lo[0] + ix * s, req.dimension == 2 ? 0.0 : lo[1] + iy * s, lo[2] + iz * s);
+          if (!req.admissible || req.admissible(x, req.radii[out.size()])) out.push_back(x);
+        }
+    if (out.size() < req.radii.size())
+      throw std::runtime_error(fmt::format(
+          "impossible packing: the lattice of spacing {:.4g} holds {} sites clear of the walls, {} particles asked "
+          "for; enlarge the domain or lower the count", s, out.size(), req.radii.size()));
     (void)rng;
     return out;
   }
@@ -146,6 +153,7 @@ std::vector<Vec3> place_particles(const Box& box, const PackingRequest& req, Ran
     for (std::size_t t = 0; t < max_tries && !placed; ++t) {
       Vec3 x;
       for (int a = 0; a < 3; ++a) x[a] = lo[a] + (hi[a] - lo[a]) * rng.uniform();
+      if (req.admissible && !req.admissible(x, r)) continue;
       if (grid.overlaps(x, r)) continue;
       grid.insert(x, r);
       out.push_back(x);

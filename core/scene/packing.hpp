@@ -4,6 +4,7 @@
 #pragma once
 #include <cstdint>
 #include <random>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -31,6 +32,9 @@ struct PackingRequest {
   int dimension = 3;
   bool fill = false;           // random: place as many as fit (radii is then a generator pool;
                                // the radii actually placed are returned through `placed_radii`)
+  // When set, a centre x of a particle of radius r is used only if admissible(x, r): a grain
+  // must not start in contact with a wall (a drum's cylinder, a plane through the region).
+  std::function<bool(const Vec3&, double)> admissible;
 };
 
 // Places particles in [lo, hi] (open axes: the whole particle inside; periodic axes of `box`:

@@ -59,9 +59,12 @@ struct TangentialSpec {
 };
 
 struct WallSpec {
-  std::string type = "plane";        // plane | glued
+  std::string type = "plane";        // plane | cylinder | glued
   std::string name;
-  Vec3 normal = Vec3::UnitZ(), point = Vec3::Zero(), velocity = Vec3::Zero();
+  Vec3 normal = Vec3::UnitZ(), point = Vec3::Zero(), velocity = Vec3::Zero();  // cylinder: normal = axis
+  double radius = 0.0;               // cylinder: inner radius (the grains are inside)
+  double rotation_rate = 0.0;        // plane, cylinder: angular velocity about normal/axis (right-handed)
+  Vec3 center = Vec3::Zero();        // plane: a point on its rotation axis (default: point)
   std::string side = "bottom";       // glued: bottom | top (of the z range)
   double thickness = 3.0;            // glued: band thickness
   double pressure = 0.0;             // glued: > 0 holds the wall at this confining stress (z free)
