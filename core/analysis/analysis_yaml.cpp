@@ -18,6 +18,19 @@ void read_analysis_options(const MapReader& a, AnalyzeOptions& o) {
   // Yield-metric binning (docs/summary_keys.md): coarser for small data sets.
   o.yield.nbins = std::size_t(a.positive_or<std::int64_t>("yield_bins", std::int64_t(o.yield.nbins)));
   o.yield.min_count = std::size_t(a.positive_or<std::int64_t>("yield_min_count", std::int64_t(o.yield.min_count)));
+  if (a.has("drum") && !a.has_map("drum")) {
+    if (a.required<std::string>("drum") != "scene")
+      throw a.error("drum", "expected 'scene' (the drum of the scene that is analysed) or {center: [x, z], radius: R}");
+    o.drum_from_scene = true;
+  } else if (auto d = a.optional_map("drum")) {
+    const std::vector<double> c = d->list<double>("center", 2);
+    DrumGeometry g;
+    g.center_x = c[0];
+    g.center_z = c[1];
+    g.radius = d->positive<double>("radius");
+    d->finish();
+    o.drum = g;
+  }
 }
 
 }  // namespace demcheck

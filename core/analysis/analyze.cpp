@@ -235,6 +235,8 @@ AnalyzeResult analyze(const AnalyzeOptions& opt) {
   res.mu_vs_i_nu = bin_by(lr.viscous, lr.mu, lr.closed, bo);
   res.mu_vs_k = bin_by(lr.viscoinertial, lr.mu, lr.closed, bo);
 
+  if (opt.drum) res.drum = drum_metrics(res.fields, res.rheology, *opt.drum);
+
   res.frames = refs.size();
   res.t_first = refs.front().time;
   res.t_last = refs.back().time;
@@ -281,6 +283,7 @@ nlohmann::json summary_json(const AnalyzeResult& r, const AnalyzeOptions& opt) {
         if (p.contains(k)) j["run"][k] = std::stod(p[k].get<std::string>());
       break;
     }
+  if (r.drum && opt.drum) j["drum"] = drum_json(*r.drum, *opt.drum);
   j["warnings"] = r.warnings;
   return j;
 }

@@ -5,12 +5,14 @@
 #pragma once
 #include <functional>
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "core/analysis/coarse_grain.hpp"
+#include "core/analysis/drum.hpp"
 #include "core/analysis/fits.hpp"
 #include "core/analysis/rheology.hpp"
 
@@ -43,6 +45,8 @@ struct AnalyzeOptions {
   RheologyOptions rheology;
   BootstrapOptions bootstrap;
   YieldOptions yield;
+  std::optional<DrumGeometry> drum;      // a rotating drum (axis y): angle of repose and profiles
+  bool drum_from_scene = false;          // `drum: scene`: the caller fills `drum` from the scene's cylinder
   std::function<void(std::size_t done, std::size_t total)> progress;  // per frame; may be empty
 };
 
@@ -63,6 +67,7 @@ struct AnalyzeResult {
   double wall_seconds = 0;
   nlohmann::json inputs;                 // per input: path, format, frames used, provenance
   std::vector<std::string> warnings;     // e.g. "no contacts in the input: P^c = 0"
+  std::optional<DrumMetrics> drum;       // with AnalyzeOptions::drum
 };
 
 // Throws IoError for unreadable input and std::invalid_argument for options that do not fit it.

@@ -53,6 +53,9 @@ CLI::App* add_analyze_command(CLI::App& app, AnalyzeCommand& c) {
   a->add_option("--max-fixed-fraction", o.rheology.max_fixed_fraction,
                 "cells with more of their density from glued grains are wall, not flow")
       ->capture_default_str();
+  a->add_option("--drum", c.drum, "a rotating drum about y: axis x, axis z and radius; adds the angle of repose and "
+                                  "the profiles across the flowing layer (use with --axes xz)")
+      ->expected(3);
   a->add_flag("--no-progress", c.no_progress, "no progress line even on a terminal");
   return a;
 }
@@ -66,6 +69,10 @@ int cmd_analyze(AnalyzeCommand& c) {
       o.axes[ch - 'x'] = true;
     }
   o.include_fixed = !c.exclude_fixed;
+  if (!c.drum.empty()) {
+    if (!(c.drum[2] > 0)) throw std::invalid_argument("--drum: the radius (third number) must be positive");
+    o.drum = DrumGeometry{c.drum[0], c.drum[1], c.drum[2]};
+  }
   o.inputs.clear();
   std::size_t next_contacts = 0;
   for (const std::string& in : c.inputs) {
@@ -103,6 +110,14 @@ int cmd_analyze(AnalyzeCommand& c) {
              num(r.fit.ci_lo), num(r.fit.ci_hi), r.fit.n_blocks, num(r.fit.scatter_rms));
   fmt::print("mu_s* = {}, leaves the law below Pe = {} / M = {}\n", num(r.yield.mu_s_star), num(r.yield.pe_leave),
              num(r.yield.m_leave));
+  if (r.drum) {
+    const DrumMetrics& d = *r.drum;
+    fmt::print("drum: dynamic angle of repose {:.2f} deg ({} surface columns), flowing layer {} d deep\n", d.angle_deg,
+               d.surface_points, num(d.flowing_layer_depth));
+    std::size_t closed = 0;
+    for (const DrumProfilePoint& p : d.profile) closed += p.closed ? 1 : 0;
+    fmt::print("drum: profile of {} points surface to wall ({} closed); summary.json 'drum.profile'\n", d.profile.size(), closed);
+  }
   for (const std::string& w : r.warnings) fmt::print("warning: {}\n", w);
   fmt::print("wrote {0}/fields.h5 and {0}/summary.json in {1:.3g} s\n", c.output, r.wall_seconds);
   return 0;

@@ -13,6 +13,7 @@ struct AnalyzeCommand {
   std::vector<std::string> inputs, contacts;
   std::string output = "analysis", axes = "z";
   bool exclude_fixed = false, no_progress = false;
+  std::vector<double> drum;  // --drum CX CZ R
   AnalyzeOptions opt;
 };
 

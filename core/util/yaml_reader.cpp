@@ -205,6 +205,11 @@ bool MapReader::has(const std::string& key) const {
   detail::note(*s_, key);
   return detail::find(*s_, key) != nullptr;
 }
+bool MapReader::has_map(const std::string& key) const {
+  detail::note(*s_, key);
+  const Entry* e = detail::find(*s_, key);
+  return e != nullptr && e->value.IsMap();
+}
 const YAML::Node& MapReader::need(const std::string& key) const {
   detail::note(*s_, key);
   Entry* e = detail::find(*s_, key);

@@ -103,6 +103,8 @@ class MapReader {
   }
   /// Whether the key is present. Does not consume it, but lists it among the allowed keys.
   bool has(const std::string& key) const;
+  /// Whether the key is present and holds a map (a key that takes either a word or a map).
+  bool has_map(const std::string& key) const;
 
   // ---- numbers with checks (T: double, int, std::int64_t; default double) ----
   template <class T = double>

@@ -27,6 +27,8 @@ double floor_of(const std::string& metric) {
   if (metric == "c_mu") return 0.01;
   if (metric == "phi_mean") return 0.003;
   if (metric == "mu_mean") return 0.005;
+  if (metric == "angle_of_repose") return 0.5;      // degrees: the surface fit's resolution at CI size
+  if (metric == "flowing_layer_depth") return 0.25;  // d: half the profile's sampling step
   return 0.0;
 }
 constexpr double kSigmas = 4.0;     // tolerance = 4 sigma of the seed-to-seed spread
@@ -98,9 +100,14 @@ std::map<std::string, double> golden_metrics(const AnalyzeResult& r) {
     pzz += f.contact_stress[k](2, 2) + f.kinetic_stress[k](2, 2);
   }
   const double inv = n > 0 ? 1.0 / double(n) : std::nan("");
-  return {{"c_mu", r.fit.c_mu},        {"phi_mean", phi * inv}, {"mu_mean", mu * inv},
-          {"pe_mean", pe * inv},       {"i_mean", in * inv},    {"pzz_mean", pzz * inv},
-          {"n_valid", double(n)},      {"n_closed", double(lr.count_closed())}};
+  std::map<std::string, double> m = {{"c_mu", r.fit.c_mu},        {"phi_mean", phi * inv}, {"mu_mean", mu * inv},
+                                      {"pe_mean", pe * inv},       {"i_mean", in * inv},    {"pzz_mean", pzz * inv},
+                                      {"n_valid", double(n)},      {"n_closed", double(lr.count_closed())}};
+  if (r.drum) {
+    m["angle_of_repose"] = r.drum->angle_deg;
+    m["flowing_layer_depth"] = r.drum->flowing_layer_depth;
+  }
+  return m;
 }
 
 std::map<std::string, double> run_golden(const GoldenRegime& g, const std::string& size, std::uint64_t seed,
@@ -125,6 +132,7 @@ std::map<std::string, double> run_golden(const GoldenRegime& g, const std::strin
   if (log) log(fmt::format("  {} steps of {} particles in {:.1f} s", rr.steps, rr.particles, rr.wall_seconds));
   AnalyzeOptions o = g.analysis;
   o.inputs = {{out, ""}};
+  if (o.drum_from_scene) o.drum = drum_of_scene(sc);
   return golden_metrics(analyze(o));
 }
 
