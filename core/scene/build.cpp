@@ -298,6 +298,7 @@ System build_system(const Scene& sc, TimestepInfo* out) {
   s.walls = rigid_walls(sc);
   if (sc.gravity) s.terms.push_back(std::make_unique<Gravity>(*sc.gravity));
   if (sc.fluid_viscosity > 0) s.terms.push_back(std::make_unique<ViscousDrag>(sc.fluid_viscosity));
+  if (sc.lubrication) s.terms.push_back(std::make_unique<Lubrication>(*sc.lubrication));
   s.scheme = sc.scheme == "lammps" ? ContactScheme::Lammps : ContactScheme::Consistent;
   s.neighbor_mode = sc.neighbor_mode == "brute_force" ? NeighborMode::BruteForce : NeighborMode::Verlet;
   s.list = VerletList(sc.skin > 0 ? sc.skin : 0.2 * d);
@@ -330,6 +331,21 @@ System build_system(const Scene& sc, TimestepInfo* out) {
           "(gamma_max = max(3 pi eta d / m, pi eta d^3 / I) = {:.4g} of the lightest grain, eta_f = {:.4g}). "
           "Lower dt below {:.4g}, or, for eta_f -> infinity, use overdamped dynamics.",
           sc.source, s.dt, s.dt * g, kStabilityLimit, g, sc.fluid_viscosity, kStabilityLimit / g));
+  }
+  if (sc.lubrication) {
+    const LubricationParams& lp = *sc.lubrication;
+    // The Verlet list must hold every pair the term acts on: gaps up to h_max a.
+    if (s.list.skin() < lp.h_max * s.particles.max_radius())
+      throw SceneError(fmt::format("{}: neighbor.skin = {:.4g} is shorter than the lubrication range h_max a = {:.4g}: "
+                                   "pairs in range would be missed; widen the skin",
+                                   sc.source, s.list.skin(), lp.h_max * s.particles.max_radius()));
+    const double g = lubrication_rate_max(s, lp);
+    if (s.dt * g > kStabilityLimit)
+      throw SceneError(fmt::format(
+          "{}: time: dt = {:.4g} is past the lubrication's stability limit: dt * gamma_max = {:.3g} > {} "
+          "(gamma_max = {:.4g}: the squeeze, shear or pump resistance at h_min = {:.3g} a over the lightest "
+          "grains, eta_f = {:.4g}). Lower dt below {:.4g} or raise h_min.",
+          sc.source, s.dt, s.dt * g, kStabilityLimit, g, lp.h_min, lp.viscosity, kStabilityLimit / g));
   }
   if (out) *out = info;
   return s;

@@ -255,6 +255,17 @@ Scene load_scene_text(const std::string& text, const std::string& name) {
         const MapReader vd = f.map("viscous_drag");
         sc.fluid_viscosity = vd.positive<double>("viscosity");
       }
+      if (f.has("lubrication")) {
+        if (sc.lubrication) throw f.error("lubrication", "lubrication is given twice");
+        const MapReader lu = f.map("lubrication");
+        LubricationParams lp;
+        lp.viscosity = lu.positive<double>("viscosity");
+        lp.h_min = lu.positive_or<double>("h_min", lp.h_min);
+        lp.h_max = lu.positive_or<double>("h_max", lp.h_max);
+        if (!(lp.h_max > lp.h_min)) throw lu.error("h_max", "expected h_max > h_min (both in units of the smaller radius)");
+        lu.finish();
+        sc.lubrication = lp;
+      }
       f.finish();
     }
   if (auto dr = root.optional_map("drive")) {

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "core/forces/lubrication.hpp"
 #include "core/geometry/vec.hpp"
 #include "core/system/particles.hpp"
 
@@ -87,6 +88,8 @@ struct Scene {
   double lees_edwards_rate = 0;      // > 0: Lees-Edwards images with this shear rate
   std::vector<WallSpec> walls;
   std::optional<Vec3> gravity;
+  // forces: [{lubrication: {viscosity: eta_f, h_min: 1e-3, h_max: 5e-2}}]: pair lubrication (drums)
+  std::optional<LubricationParams> lubrication;
   double fluid_viscosity = 0.0;      // forces: [{viscous_drag: {viscosity: eta_f}}]: Stokes drag against the imposed shear
   double drive_shear_rate = 0.0;     // drive.mean_shear_rate: > 0 moves the glued walls at -/+ gdot H/2
   // time

@@ -142,14 +142,18 @@ nlohmann::json collect_sweep(const SweepSpec& spec, const std::vector<MemberRun>
                          {"run_wall_seconds", r.wall_seconds}, {"particle_steps_per_second", r.particle_steps_per_second},
                          {"provenance_hash", r.provenance_hash}, {"dt_over_tc", num(r.dt_over_tc)}};
     double eta_f = 0.0;  // the member's fluid viscosity: I_nu, K and St of its analysis
+    std::optional<Scene> sc;
     try {
-      const Scene sc = load_scene_file(r.scene_file);
-      mj["seed"] = sc.particles.seed;
-      eta_f = sc.fluid_viscosity;
+      sc = load_scene_file(r.scene_file);
+      mj["seed"] = sc->particles.seed;
+      // The drag's viscosity, or the lubricating fluid's (a lubricated drum has no drag).
+      eta_f = sc->fluid_viscosity > 0 ? sc->fluid_viscosity : (sc->lubrication ? sc->lubrication->viscosity : 0.0);
       mj["fluid_viscosity"] = eta_f;
     } catch (const std::exception&) {
       mj["seed"] = nullptr;  // the scene file was removed since the run: seed and viscosity unknown
     }
+    std::optional<DrumGeometry> drum;  // `analysis: {drum: scene}`: the member's cylinder
+    if (sm.analysis.drum_from_scene && sc && r.ok()) drum = drum_of_scene(*sc);
     nlohmann::json ov = nlohmann::json::object();
     for (const auto& [k, v] : sm.set) ov[k] = yaml_to_json(v);
     mj["overrides"] = ov;
@@ -160,6 +164,7 @@ nlohmann::json collect_sweep(const SweepSpec& spec, const std::vector<MemberRun>
     AnalyzeOptions o = sm.analysis;
     o.inputs = {{r.trajectory, ""}};
     if (o.rheology.fluid_viscosity == 0) o.rheology.fluid_viscosity = eta_f;
+    if (drum) o.drum = drum;
     const AnalyzeResult a = analyze(o);
     const nlohmann::json summary = summary_json(a, o);
     write_file_atomically(r.dir + "/summary.json", summary.dump(2) + "\n");
@@ -177,6 +182,10 @@ nlohmann::json collect_sweep(const SweepSpec& spec, const std::vector<MemberRun>
     mj["frames"] = a.frames;
     mj["analysis_wall_seconds"] = a.wall_seconds;
     mj["warnings"] = a.warnings;
+    if (a.drum) {
+      mj["angle_of_repose_deg"] = num(a.drum->angle_deg);
+      mj["flowing_layer_depth"] = num(a.drum->flowing_layer_depth);
+    }
     j["members"].push_back(mj);
     if (log)
       log(fmt::format("{}: c_mu = {} [{}, {}], bulk mu = {} at I = {}, {} closed of {} valid cells", r.name,

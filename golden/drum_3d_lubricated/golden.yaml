@@ -1,0 +1,11 @@
+# Golden regime: the lubricated 3D rotating drum (paper scene S5) at eta_f / (rho_f omega d^2) = 3/16.
+regime: drum_3d_lubricated
+description: >-
+  Paper scene S5 (lubricated rotating drum, 3D): the dry drum's grains, walls and contacts in a
+  density-matched liquid at eta_f / (rho_f omega d^2) = 3/16, with Ness & Sun squeeze, shear and
+  pump lubrication between grains (h_min = 0.001 a, h_max = 0.05 a), gravity only. CI: R = 10 d,
+  width 5 d, 640 spheres; paper: R = W = 20 d, 10 000 spheres.
+sizes:
+  ci: {scene: scene_ci.yaml, seeds: [11, 12, 13]}
+  paper: {scene: scene_paper.yaml, seeds: [11, 12, 13]}
+analysis: {from: 40, axes: xz, width: 0.5, blocks: 10, resamples: 200, drum: scene}
