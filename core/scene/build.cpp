@@ -153,7 +153,12 @@ void add_particles(const Scene& sc, System& s) {
     const std::size_t pool = static_cast<std::size_t>(pool_d);
     req.radii = draw_radii(*ps.generate, pool, rng);
     std::vector<double> radii;
-    const auto xs = place_particles(s.box, req, rng, obstacles, obstacle_r, &radii);
+    std::vector<Vec3> xs;
+    try {
+      xs = place_particles(s.box, req, rng, obstacles, obstacle_r, &radii);
+    } catch (const std::runtime_error& e) {  // as for the free grains: a scene error, naming the wall
+      throw SceneError(fmt::format("{}: walls: the glued wall '{}': {}", sc.source, w.name, e.what()));
+    }
     for (std::size_t k = 0; k < xs.size(); ++k) {
       add_particle(p, xs[k], radii[k], ps.density, ps.shape, group, w.velocity);
       obstacles.push_back(xs[k]);

@@ -118,6 +118,19 @@ TEST(Scenes, ImpossiblePackingIsRefusedNamingTheNumbers) {
   }
 }
 
+TEST(Scenes, ImpossibleGluedWallPackingIsASceneErrorNamingTheWall) {
+  // verification/fuzz/crashes/scene-throw-glued-wall-packing-domain: the wall's packing error escaped.
+  const std::string text = replace(replace(kBase, "size: [20, 20], periodic: [x, z]}", "size: [6, 1e80], periodic: [x]}"),
+                                   "seed: 3", "seed: 3") +
+                           "walls:\n  - {type: glued, name: floor, side: bottom, thickness: 2.0}\n";
+  try {
+    build_system(load_scene_text(text, "s.yaml"));
+    FAIL() << "a domain 1e80 tall cannot be packed";
+  } catch (const SceneError& e) {
+    EXPECT_NE(std::string(e.what()).find("glued wall 'floor'"), std::string::npos) << e.what();
+  }
+}
+
 TEST(Scenes, TimeStepPastTheStabilityLimitIsRefused) {
   // t_c of the lightest pair is about 0.02 here; dt = 0.05 is far past 0.5 / omega.
   Scene sc = load_scene_text(replace(kBase, "dt_over_tc: 0.02", "dt: 0.05"), "s.yaml");
