@@ -226,6 +226,38 @@ AnalyzeResult analyze(const AnalyzeOptions& opt) {
             res.fit.bootstrap_bias));
     }
   }
+  // Steadiness: the bulk phi (over the cells valid in the averaged fields) of the first and the
+  // second half of the time blocks. A volume change that is still going on (a wall still landing,
+  // a suspension still dilating against its drag) biases every averaged number: say so.
+  if (res.blocks.size() >= 4) {
+    std::vector<double> bphi;
+    for (const LocalRheology& b : res.blocks) {
+      double sum = 0;
+      std::size_t n = 0;
+      for (std::size_t k = 0; k < b.size() && k < res.rheology.size(); ++k)
+        if (res.rheology.valid[k] && std::isfinite(b.phi[k])) sum += b.phi[k], ++n;
+      if (n > 0) bphi.push_back(sum / double(n));
+    }
+    const std::size_t n1 = bphi.size() / 2, n2 = bphi.size() - n1;
+    if (n1 >= 2) {
+      auto stats = [&](std::size_t from, std::size_t count, double& mean, double& var) {
+        mean = 0;
+        for (std::size_t k = from; k < from + count; ++k) mean += bphi[k] / double(count);
+        var = 0;
+        for (std::size_t k = from; k < from + count; ++k) var += (bphi[k] - mean) * (bphi[k] - mean) / double(count - 1);
+      };
+      double m1, v1, m2, v2;
+      stats(0, n1, m1, v1);
+      stats(n1, n2, m2, v2);
+      const double se = std::sqrt(v1 / double(n1) + v2 / double(n2));
+      res.phi_drift = m2 - m1;
+      if (std::fabs(m2 - m1) > 0.005 && std::fabs(m2 - m1) > 4.0 * se)
+        res.warnings.push_back(fmt::format(
+            "not a steady state: the bulk phi moves from {:.4f} (first half of the frames) to {:.4f} (second half), "
+            "{:.1f} standard errors; every average is biased by the drift: start later (--from) or run longer",
+            m1, m2, se > 0 ? std::fabs(m2 - m1) / se : std::numeric_limits<double>::infinity()));
+    }
+  }
   res.yield = yield_metrics(res.rheology, res.fit.c_mu, opt.yield);
   res.collapse = collapse_metrics({res.rheology});
   BinOptions bo;
@@ -284,6 +316,7 @@ nlohmann::json summary_json(const AnalyzeResult& r, const AnalyzeOptions& opt) {
       break;
     }
   if (r.drum && opt.drum) j["drum"] = drum_json(*r.drum, *opt.drum);
+  j["phi_drift"] = std::isfinite(r.phi_drift) ? nlohmann::json(r.phi_drift) : nlohmann::json(nullptr);
   j["warnings"] = r.warnings;
   return j;
 }

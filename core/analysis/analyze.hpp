@@ -68,6 +68,9 @@ struct AnalyzeResult {
   nlohmann::json inputs;                 // per input: path, format, frames used, provenance
   std::vector<std::string> warnings;     // e.g. "no contacts in the input: P^c = 0"
   std::optional<DrumMetrics> drum;       // with AnalyzeOptions::drum
+  // Bulk phi of the second half of the time blocks minus the first (NaN: fewer than 4 blocks);
+  // a warning when it is above 0.005 and 4 standard errors.
+  double phi_drift = std::numeric_limits<double>::quiet_NaN();
 };
 
 // Throws IoError for unreadable input and std::invalid_argument for options that do not fit it.

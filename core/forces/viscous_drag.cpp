@@ -24,6 +24,7 @@ double affine_flow_x(const System& s, double z) {
 }
 
 void ViscousDrag::apply(System& s) {
+  if (s.time < from_) return;
   Particles& p = s.particles;
   const double omega_f = 0.5 * imposed_shear_rate(s);
   DEMCHECK_PARALLEL_FOR(p.size())

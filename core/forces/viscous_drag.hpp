@@ -9,6 +9,10 @@
 // half step (explicit, as LAMMPS's fix viscous), so it is stable for dt gamma < 2 with
 // gamma = 3 pi eta d / m (translation) or pi eta d^3 / I (rotation); the build refuses
 // dt gamma_max > 0.5, the contact guard's margin.
+// With a start time t0 (`viscous_drag: {viscosity: eta_f, from: t0}`) the drag acts from t0 on: a
+// pressure-controlled cell then compacts dry under its wall first. Against the drag every volume
+// change of the pack is slow (the grains' z motion is resisted like a Darcy flow): from a loose
+// random packing at eta_f >= 0.1 the wall is still descending after 100 time units.
 #pragma once
 #include "core/forces/force_term.hpp"
 
@@ -16,13 +20,14 @@ namespace demcheck {
 
 class ViscousDrag final : public ForceTerm {
  public:
-  explicit ViscousDrag(double viscosity) : eta_(viscosity) {}
+  explicit ViscousDrag(double viscosity, double from = 0.0) : eta_(viscosity), from_(from) {}
   std::string name() const override { return "viscous_drag"; }
   void apply(System& sys) override;
   double viscosity() const { return eta_; }
 
  private:
   double eta_;
+  double from_;
 };
 
 // The imposed flow at height z: U_x = gdot (z - z_mid); and gdot. Zero without a shear.

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "core/integrate/verlet.hpp"
 
+#include "core/integrate/overdamped.hpp"
 #include "core/integrate/wall_drive.hpp"
 #include "core/util/threads.hpp"
 
@@ -47,11 +48,13 @@ void VelocityVerlet::setup(std::vector<SnapshotContact>* collect) {
   s.dt = 0;  // no history increment in the set-up force call
   compute_forces(collect);
   s.dt = dt;
+  if (s.overdamped_viscosity > 0) overdamped_velocities(s);
   s.f_prev = p.f;  // no earlier force: the extrapolation starts from a constant force
   s.t_prev = p.torque;
 }
 
 void VelocityVerlet::step(std::vector<SnapshotContact>* collect) {
+  if (sys_.overdamped_viscosity > 0) return step_overdamped(collect);
   System& s = sys_;
   Particles& p = s.particles;
   const double dt = s.dt, h = 0.5 * dt;
@@ -97,6 +100,36 @@ void VelocityVerlet::step(std::vector<SnapshotContact>* collect) {
     p.v[i] += h * p.inv_mass[i] * p.f[i];
     p.omega[i] += h * p.inv_inertia[i] * p.torque[i];
   }
+  kick_walls(s, h);
+  sync_glued_velocities(s);
+  ++s.step;
+  s.time = s.time0 + static_cast<double>(s.step - s.step0) * dt;
+}
+
+// Overdamped: drift with the velocities the forces of x(n) gave (core/integrate/overdamped.hpp),
+// forces at x(n+1), then the velocities they give. The pressure wall keeps its half kicks.
+void VelocityVerlet::step_overdamped(std::vector<SnapshotContact>* collect) {
+  System& s = sys_;
+  Particles& p = s.particles;
+  const double dt = s.dt, h = 0.5 * dt;
+  const std::size_t n = p.size();
+  kick_walls(s, h);
+  apply_shear_drive(s);
+  DEMCHECK_PARALLEL_FOR(n)
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!p.is_free(i)) {
+      p.v[i] = s.groups[p.group[i]].velocity;
+      p.omega[i].setZero();
+    }
+    p.x[i] += dt * p.v[i];
+  }
+  for (Wall& w : s.walls) w.point += dt * w.velocity;
+  advance_walls(s, dt);
+  s.box.advance(dt);
+  s.list.advance_offset(s.box.le_velocity() * dt);
+  refresh_neighbors(false);
+  compute_forces(collect);
+  overdamped_velocities(s);
   kick_walls(s, h);
   sync_glued_velocities(s);
   ++s.step;

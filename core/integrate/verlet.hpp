@@ -30,6 +30,7 @@ class VelocityVerlet {
  private:
   void refresh_neighbors(bool force);
   void compute_forces(std::vector<SnapshotContact>* collect);
+  void step_overdamped(std::vector<SnapshotContact>* collect);
 
   System& sys_;
   std::unique_ptr<ContactForces> contacts_;

@@ -8,6 +8,7 @@
 
 #include "core/forces/gravity.hpp"
 #include "core/forces/viscous_drag.hpp"
+#include "core/integrate/overdamped.hpp"
 #include "core/model/damping.hpp"
 #include "core/scene/packing.hpp"
 
@@ -301,10 +302,20 @@ System build_system(const Scene& sc, TimestepInfo* out) {
   }
   s.model = make_contact_model(sc.normal, sc.tangential, d);
   s.walls = rigid_walls(sc);
+  const bool overdamped = sc.scheme == "overdamped";
+  if (overdamped) {
+    // The drag is the dynamics (core/integrate/overdamped.hpp), not a force term; the dashpots are
+    // off and the contacts see the grains' current (overdamped) velocities.
+    if (s.model.normal != ContactModel::Normal::Linear)
+      throw SceneError(sc.source + ": time.scheme overdamped supports linear contacts (the paper's suspensions)");
+    s.overdamped_viscosity = sc.fluid_viscosity;
+    s.model.linear.c_sqrt = s.model.linear.c_mass = 0.0;
+    s.model.history.c_sqrt = s.model.history.c_mass = 0.0;
+  }
   if (sc.gravity) s.terms.push_back(std::make_unique<Gravity>(*sc.gravity));
-  if (sc.fluid_viscosity > 0) s.terms.push_back(std::make_unique<ViscousDrag>(sc.fluid_viscosity));
+  if (sc.fluid_viscosity > 0 && !overdamped) s.terms.push_back(std::make_unique<ViscousDrag>(sc.fluid_viscosity, sc.fluid_viscosity_from));
   if (sc.lubrication) s.terms.push_back(std::make_unique<Lubrication>(*sc.lubrication));
-  s.scheme = sc.scheme == "lammps" ? ContactScheme::Lammps : ContactScheme::Consistent;
+  s.scheme = sc.scheme == "consistent" ? ContactScheme::Consistent : ContactScheme::Lammps;
   s.neighbor_mode = sc.neighbor_mode == "brute_force" ? NeighborMode::BruteForce : NeighborMode::Verlet;
   s.list = VerletList(sc.skin > 0 ? sc.skin : 0.2 * d);
   // Periodic axes must hold the interaction range twice, or the minimum image is ambiguous.
@@ -320,7 +331,15 @@ System build_system(const Scene& sc, TimestepInfo* out) {
     s.dt = sc.dt_over_tc * info.t_contact;
     info.dt = s.dt;
   }
-  if (info.omega_max > 0 && s.dt * info.omega_max > kStabilityLimit)
+  if (overdamped) {
+    const double kt = s.model.tangential == ContactModel::Tangential::History ? s.model.history.kt0 : 0.0;
+    const double g = overdamped_rate_max(s, s.model.linear.kn, kt);
+    if (s.dt * g > kStabilityLimit)
+      throw SceneError(fmt::format(
+          "{}: time: dt = {:.4g} is past the overdamped contact relaxation limit: dt * rate = {:.3g} > {} (rate = "
+          "max(2 k_n, 3.5 k_t) / (3 pi eta_f d_min) = {:.4g}). Lower dt below {:.4g}.",
+          sc.source, s.dt, s.dt * g, kStabilityLimit, g, kStabilityLimit / g));
+  } else if (info.omega_max > 0 && s.dt * info.omega_max > kStabilityLimit)
     throw SceneError(fmt::format(
         "{}: time: dt = {:.4g} is past the stability limit: dt * omega_max = {:.3g} > {} "
         "(omega_max = sqrt(k/m_eff) = {:.4g}; dt/t_c = {:.3g}, t_c = {:.4g}). Lower dt below {:.4g} "
@@ -328,7 +347,7 @@ System build_system(const Scene& sc, TimestepInfo* out) {
         sc.source, s.dt, s.dt * info.omega_max, kStabilityLimit, info.omega_max, info.dt_over_tc(), info.t_contact,
         kStabilityLimit / info.omega_max, kStabilityLimit / info.omega_max / info.t_contact));
   // The drag is explicit too (core/forces/viscous_drag.hpp): the same margin on its relaxation rate.
-  if (sc.fluid_viscosity > 0) {
+  if (sc.fluid_viscosity > 0 && !overdamped) {
     const double g = drag_rate_max(s, sc.fluid_viscosity);
     if (s.dt * g > kStabilityLimit)
       throw SceneError(fmt::format(

@@ -215,7 +215,7 @@ void load_time(const MapReader& t, Scene& sc) {
   if (has_dur == has_steps) throw t.error_here("give exactly one of 'duration' or 'steps'");
   if (has_dur) sc.duration = t.positive<double>("duration");
   else sc.steps = t.positive<std::int64_t>("steps");
-  sc.scheme = t.choice("scheme", {"consistent", "lammps"}, "consistent");
+  sc.scheme = t.choice("scheme", {"consistent", "lammps", "overdamped"}, "consistent");
   sc.impact_speed = t.positive_or<double>("impact_speed", 0.0);
   t.finish();
 }
@@ -254,6 +254,7 @@ Scene load_scene_text(const std::string& text, const std::string& name) {
         if (sc.fluid_viscosity > 0) throw f.error("viscous_drag", "viscous_drag is given twice");
         const MapReader vd = f.map("viscous_drag");
         sc.fluid_viscosity = vd.positive<double>("viscosity");
+        sc.fluid_viscosity_from = vd.nonnegative_or<double>("from", 0.0);
       }
       if (f.has("lubrication")) {
         if (sc.lubrication) throw f.error("lubrication", "lubrication is given twice");
@@ -287,6 +288,17 @@ Scene load_scene_text(const std::string& text, const std::string& name) {
                                "(glued walls) or domain.lees_edwards");
 
   load_time(root.map("time"), sc);
+  if (sc.scheme == "overdamped") {
+    const MapReader t = root.map("time");
+    if (!(sc.fluid_viscosity > 0))
+      throw t.error("scheme", "overdamped dynamics balance the forces with the Stokes drag: give "
+                              "forces: [{viscous_drag: {viscosity: eta_f}}] (and an imposed shear)");
+    if (sc.fluid_viscosity_from > 0)
+      throw t.error("scheme", "overdamped dynamics are the drag: viscous_drag.from cannot switch it off");
+    if (sc.gravity || sc.lubrication)
+      throw t.error("scheme", "overdamped dynamics are the eta_f -> infinity suspension: contacts and the drag only, "
+                              "no gravity or lubrication");
+  }
   if (auto nb = root.optional_map("neighbor")) {
     sc.skin = nb->positive_or<double>("skin", 0.0);
     sc.neighbor_mode = nb->choice("mode", {"verlet", "brute_force"}, "verlet");

@@ -90,13 +90,14 @@ struct Scene {
   std::optional<Vec3> gravity;
   // forces: [{lubrication: {viscosity: eta_f, h_min: 1e-3, h_max: 5e-2}}]: pair lubrication (drums)
   std::optional<LubricationParams> lubrication;
+  double fluid_viscosity_from = 0.0;  // viscous_drag.from: the drag acts from this time on
   double fluid_viscosity = 0.0;      // forces: [{viscous_drag: {viscosity: eta_f}}]: Stokes drag against the imposed shear
   double drive_shear_rate = 0.0;     // drive.mean_shear_rate: > 0 moves the glued walls at -/+ gdot H/2
   // time
   double dt = 0, dt_over_tc = 0;     // one of them > 0
   double duration = 0;
   std::int64_t steps = 0;            // one of duration/steps > 0
-  std::string scheme = "consistent";    // consistent | lammps (see ContactScheme)
+  std::string scheme = "consistent";    // consistent | lammps (see ContactScheme) | overdamped (core/integrate/overdamped.hpp)
   double impact_speed = 0;           // Hertz: speed for t_c (default: from the initial velocities)
   // neighbour search
   double skin = 0;                   // default 0.2 * mean diameter

@@ -55,6 +55,9 @@ struct System {
   std::vector<Wall> walls;
   ContactModel model;
   ContactScheme scheme = ContactScheme::Consistent;
+  // > 0: overdamped dynamics of the eta_f -> infinity suspension (time.scheme: overdamped; see
+  // core/integrate/overdamped.hpp): no particle inertia, the Stokes drag balances the forces.
+  double overdamped_viscosity = 0.0;
   NeighborMode neighbor_mode = NeighborMode::Verlet;
   std::vector<std::unique_ptr<ForceTerm>> terms;
 

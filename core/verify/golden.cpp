@@ -133,6 +133,9 @@ std::map<std::string, double> run_golden(const GoldenRegime& g, const std::strin
   AnalyzeOptions o = g.analysis;
   o.inputs = {{out, ""}};
   if (o.drum_from_scene) o.drum = drum_of_scene(sc);
+  // I_nu, K and St from the scene's fluid: the drag's viscosity, or the lubricating liquid's.
+  if (o.rheology.fluid_viscosity == 0)
+    o.rheology.fluid_viscosity = sc.fluid_viscosity > 0 ? sc.fluid_viscosity : (sc.lubrication ? sc.lubrication->viscosity : 0.0);
   return golden_metrics(analyze(o));
 }
 

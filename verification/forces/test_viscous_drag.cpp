@@ -4,6 +4,7 @@
 // 3 pi eta d / m and pi eta d^3 / I, by the scheme's exact recursion.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/forces/viscous_drag.hpp"
@@ -65,6 +66,25 @@ TEST(ViscousDrag, FreeGrainsRelaxToTheAffineFlowAndItsRotationAtTheStokesRates) 
     ASSERT_GT(g * t, 1.0);
     EXPECT_NEAR(p.v[i].x(), u * (1 - std::exp(-g * t)), 1e-3 * std::fabs(u)) << "grain " << i;
   }
+}
+
+// viscous_drag.from: before that time the drag does nothing (the grains, at rest and touching
+// nothing, stay exactly at rest); from it on they relax towards U as above.
+TEST(ViscousDrag, ActsOnlyFromItsStartTime) {
+  System s = build_system(load_scene_text(cell("forces: [{viscous_drag: {viscosity: 0.1, from: 0.5}}]\n"), "drag"));
+  VelocityVerlet vv(s);
+  vv.setup();
+  const Particles& p = s.particles;
+  while (s.time < 0.4) vv.step();
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (p.is_free(i)) {
+      EXPECT_EQ(p.v[i].norm(), 0.0) << "grain " << i << " moved before the drag's start";
+    }
+  while (s.time < 1.5) vv.step();
+  double moving = 0;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (p.is_free(i)) moving = std::max(moving, std::fabs(p.v[i].x()));
+  EXPECT_GT(moving, 0.01) << "after its start the drag pulls the grains towards U";
 }
 
 TEST(ViscousDrag, IsRefusedWithoutAShearAndPastItsStabilityLimit) {
