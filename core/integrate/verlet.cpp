@@ -72,10 +72,7 @@ void VelocityVerlet::step(std::vector<SnapshotContact>* collect) {
     }
     p.x[i] += dt * p.v[i];
   }
-  for (Wall& w : s.walls) w.point += dt * w.velocity;
-  advance_walls(s, dt);
-  s.box.advance(dt);
-  s.list.advance_offset(s.box.le_velocity() * dt);
+  advance_boundaries(dt);
 
   // After the rebuild: wrapping under Lees-Edwards shifts v_x of a particle that crosses z, and
   // the dashpot velocities must see the shifted value (the image index kz changes with it).
@@ -100,10 +97,7 @@ void VelocityVerlet::step(std::vector<SnapshotContact>* collect) {
     p.v[i] += h * p.inv_mass[i] * p.f[i];
     p.omega[i] += h * p.inv_inertia[i] * p.torque[i];
   }
-  kick_walls(s, h);
-  sync_glued_velocities(s);
-  ++s.step;
-  s.time = s.time0 + static_cast<double>(s.step - s.step0) * dt;
+  finish_step(h);
 }
 
 // Overdamped: drift with the velocities the forces of x(n) gave (core/integrate/overdamped.hpp),
@@ -123,17 +117,29 @@ void VelocityVerlet::step_overdamped(std::vector<SnapshotContact>* collect) {
     }
     p.x[i] += dt * p.v[i];
   }
+  advance_boundaries(dt);
+  refresh_neighbors(false);
+  compute_forces(collect);
+  overdamped_velocities(s);
+  finish_step(h);
+}
+
+// The walls' translation and drive, the Lees-Edwards offset, and the list's record of it.
+void VelocityVerlet::advance_boundaries(double dt) {
+  System& s = sys_;
   for (Wall& w : s.walls) w.point += dt * w.velocity;
   advance_walls(s, dt);
   s.box.advance(dt);
   s.list.advance_offset(s.box.le_velocity() * dt);
-  refresh_neighbors(false);
-  compute_forces(collect);
-  overdamped_velocities(s);
+}
+
+// The pressure walls' second half kick, the glued grains' velocities, the clock.
+void VelocityVerlet::finish_step(double h) {
+  System& s = sys_;
   kick_walls(s, h);
   sync_glued_velocities(s);
   ++s.step;
-  s.time = s.time0 + static_cast<double>(s.step - s.step0) * dt;
+  s.time = s.time0 + static_cast<double>(s.step - s.step0) * s.dt;
 }
 
 void VelocityVerlet::reference_forces() {

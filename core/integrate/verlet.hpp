@@ -31,6 +31,8 @@ class VelocityVerlet {
   void refresh_neighbors(bool force);
   void compute_forces(std::vector<SnapshotContact>* collect);
   void step_overdamped(std::vector<SnapshotContact>* collect);
+  void advance_boundaries(double dt);
+  void finish_step(double half_dt);
 
   System& sys_;
   std::unique_ptr<ContactForces> contacts_;
