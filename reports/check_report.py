@@ -11,6 +11,7 @@ Exit 0 when OUTDIR/report.html passes every check below, 1 naming each problem, 
 * nothing is loaded from outside the file (no src/href other than data: or #anchors, no <link>/<script>);
 * every <td class="num"> parses as a finite float;
 * a <td class="na"> appears only in a paper column (class "na paper");
+* a <td class="undetermined"> (a metric the data do not determine) carries its reason as a title;
 * OUTDIR/report.md exists and is not empty;
 * the HTML's text names every regime of the data: report_data.json is the second argument, else
   OUTDIR/report_data.json, else the source named in OUTDIR/manifest.json (written by the renderer).
@@ -247,6 +248,8 @@ def main(argv):
                     problems.append(f"{where}: numeric cell {td['text']!r} is not finite")
             except ValueError:
                 problems.append(f"{where}: numeric cell {td['text']!r} is not a number")
+        if "undetermined" in td["cls"] and not td["title"].strip():
+            problems.append(f"{where}: 'not determined' without a reason")
         if "na" in td["cls"] and "paper" not in td["cls"]:
             problems.append(f"{where}: n/a in a value demcheck computes ({td['title'] or 'no reason given'})")
     md = os.path.join(outdir, "report.md")

@@ -38,8 +38,9 @@ import sys
 
 sys.dont_write_bytecode = True  # no __pycache__ next to the script in the source tree
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import report_drum  # noqa: E402
 import report_plots as rp  # noqa: E402
-from report_html import CSS, Cell, Report, Table, absent, fnum, num, text  # noqa: E402,F401
+from report_html import CSS, Cell, Report, Table, absent, fnum, num, text, undetermined  # noqa: E402,F401
 
 def is_restitution_check(c):
     case, name = str(c.get("case", "")), str(c.get("check", ""))
@@ -68,7 +69,11 @@ def headline(r, d):
             ci = g.get("c_mu_ci95") or [None, None]
             row = [text(g.get("name")), num(g.get("c_mu")), num(ci[0]), num(ci[1])]
             if with_mu_s:
-                row += [num(g.get("mu_s")), num(g.get("mu_s_stderr"))]
+                why = undetermined_reason(g, "mu_s")
+                if fnum(g.get("mu_s")) is None and why:
+                    row += [undetermined(why), undetermined(why)]
+                else:
+                    row += [num(g.get("mu_s")), num(g.get("mu_s_stderr"))]
             rows.append(row)
         r.table(Table("headline-regimes", "Per regime: c_mu (95 % interval) and mu_s (± standard error)", headers, rows))
         if not with_mu_s:
@@ -132,6 +137,7 @@ def regime_section(r, d):
                      "(d) bulk mu against I over the members, the fit mu_s + mu_s_slope I (star: intercept mu_s "
                      "± stderr) and the paper's mu_s (dashed).")
         member_table(r, g, name)
+        report_drum.drum_section(r, g, name)
     paper_table(r, regs)
 
 
@@ -169,7 +175,7 @@ def member_table(r, g, name):
 def paper_table(r, regs):
     """c_mu and the yield metrics of every regime beside the paper's values."""
     r.heading(3, "c_mu and the yield metrics against the paper")
-    headers, rows, undetermined = ["quantity"], [], []
+    headers, rows, not_determined = ["quantity"], [], []
     for g in regs:
         headers += [f"{g.get('name')}", f"{g.get('name')} paper"]
     for label, key, pkey in PAPER_ROWS:
@@ -179,7 +185,7 @@ def paper_table(r, regs):
             # Not a missing number but a result: the data never showed it (e.g. the points stay
             # on the law down to the lowest bin). Said in words below the table, with the reason.
             why = [w for w in (undetermined_reason(g, key) for g in regs) if w]
-            undetermined.append(f"{label} ({'; '.join(why) if why else 'not computed'})")
+            not_determined.append(f"{label} ({'; '.join(why) if why else 'not computed'})")
             continue
         row = [text(label)]
         for g in regs:
@@ -188,11 +194,12 @@ def paper_table(r, regs):
             cell = num((g.get("paper") or {}).get(pkey) if pkey else None, paper=True)
             note = (g.get("paper_notes") or {}).get(pkey) if pkey else None
             cell.title = str(note) if note else cell.title
-            row += [num(v), cell]
+            why = undetermined_reason(g, key) if key not in ("ci_lo", "ci_hi") else None
+            row += [undetermined(why) if fnum(v) is None and why else num(v), cell]
         rows.append(row)
     r.table(Table("paper-comparison", "demcheck against the paper (— : the paper does not give it)", headers, rows))
-    if undetermined:
-        r.para("Not determined from these data: " + "; ".join(undetermined) + ".")
+    if not_determined:
+        r.para("Not determined from these data: " + "; ".join(not_determined) + ".")
 
 
 def wp_section(r, d):

@@ -23,7 +23,7 @@ CSS = """body{font-family:sans-serif;margin:1.5em auto;max-width:1200px;color:#2
 h1{font-size:1.5em}h2{border-bottom:1px solid #ccc;margin-top:1.6em}h3{margin-top:1.2em}
 table{border-collapse:collapse;margin:.6em 0 1.2em;font-size:.85em}caption{text-align:left;font-weight:bold;padding:.3em 0}
 th,td{border:1px solid #ccc;padding:2px 6px;vertical-align:baseline}th{background:#f2f2f2}
-td.num{text-align:right;font-variant-numeric:tabular-nums;white-space:nowrap}td.na,td.absent{color:#888;text-align:center}
+td.num{text-align:right;font-variant-numeric:tabular-nums;white-space:nowrap}td.na,td.absent,td.undetermined{color:#888;text-align:center}
 td.paper{background:#f7f7ff}td.pass{color:#1a7f1a}td.fail{color:#c00;font-weight:bold}
 td.st-stable{background:#dff0d8}td.st-inaccurate{background:#fcf0d6}td.st-unstable{background:#f6d5d5}
 figure{margin:1em 0}figure img{max-width:100%;border:1px solid #ddd}figcaption{font-size:.85em;color:#444}
@@ -56,6 +56,11 @@ def text(v, cls=""):
 
 def absent(why):
     return Cell("—", "absent", why)
+
+
+def undetermined(why):
+    """A metric these data do not determine (a result, not a missing number): the reason in the title."""
+    return Cell("not determined", "undetermined", why)
 
 
 class Table:

@@ -18,15 +18,22 @@ int cmd_main_job(const std::string& out) {
   std::filesystem::create_directories(out);
   fmt::print("demcheck: the main job, into {} (demcheck --help lists the commands)\n"
              "  1. the 2D dry shear cell (1000 disks, CI size) at five shear rates, I = 0.01 ... 0.2\n"
-             "  2. the same cell at I = 0.1 at dt/t_c = 0.005 ... 0.04 (bulk mu against run time)\n"
-             "  3. the analytic contact suite, its error against run time, and the stability map\n"
-             "  4. the report\n\n",
+             "  2. the 3D rotating drum (640 spheres, CI size), dry and lubricated at eta_f / (rho_f omega d^2) = "
+             "1/160, 1/16, 3/16\n"
+             "  3. the shear cell at I = 0.1 at dt/t_c = 0.005 ... 0.05 (bulk mu against run time)\n"
+             "  4. the analytic contact suite, its error against run time, and the stability map\n"
+             "  5. the report\n\n",
              out);
   SweepCommand rates;
   rates.sweep = "embedded:dry_shear_2d_rates";
   rates.output = out + "/sweep/rates";
   int rc = run_and_collect_sweep(rates, nullptr);
   if (rc == 130) return rc;
+  SweepCommand drums;
+  drums.sweep = "embedded:drum_3d_viscosity";
+  drums.output = out + "/sweep/drums";
+  const int rc_drums = run_and_collect_sweep(drums, nullptr);
+  if (rc_drums == 130) return rc_drums;
   SweepCommand dt;
   dt.sweep = "embedded:dry_shear_2d_dt";
   dt.output = out + "/sweep/dt";
@@ -43,8 +50,9 @@ int cmd_main_job(const std::string& out) {
   const std::filesystem::path p(out);
   rep.output = p.has_parent_path() ? p.parent_path().string() : ".";
   rep.in.name = p.filename().string();
-  rep.in.title = "demcheck main job: 2D dry shear against the Pähtz et al. (2019) rheology, and the analytic suite";
-  rep.in.sweeps = {rates.output};
+  rep.in.title = "demcheck main job: 2D dry shear and 3D rotating drums against the Pähtz et al. (2019) rheology, "
+                 "and the analytic suite";
+  rep.in.sweeps = {rates.output, drums.output};
   rep.in.dt_sweeps = {dt.output};
   rep.in.verify_json = out + "/verify.json";
   rep.in.work_precision_json = out + "/work_precision.json";
@@ -52,6 +60,7 @@ int cmd_main_job(const std::string& out) {
   fmt::print("\n[{:.0f} s] ", elapsed());
   const bool report_ok = make_report(rep);
   fmt::print("main job done in {:.0f} s\n", elapsed());
+  if (rc == 0) rc = rc_drums;
   if (rc == 0) rc = rc_dt;
   if (rc == 0) rc = rc_verify;
   if (rc == 0 && !report_ok) rc = 1;

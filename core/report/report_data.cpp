@@ -80,7 +80,8 @@ nlohmann::json report_provenance(const std::vector<nlohmann::json>& sweeps) {
   std::string seed_list;
   for (const std::string& s : seeds) seed_list += (seed_list.empty() ? "" : ", ") + s;
   p["seeds"] = seed_list.empty() ? "none recorded" : seed_list;
-  p["threads"] = "1 per member process (the core is single-threaded); sweep members run as parallel processes";
+  p["threads"] = "1 per member process (sweep members run as parallel processes; `demcheck run -j N` splits one run's "
+                 "loops with bit-identical results)";
   p["bootstrap_seed"] = "48001 (std::mt19937_64; the c_mu intervals are reproducible)";
   return p;
 }
@@ -116,8 +117,18 @@ nlohmann::json regime_block(const nlohmann::json& sweep) {
     nlohmann::json x;
     for (const char* k : {"name", "overrides", "c_mu", "c_mu_ci95", "mu_bulk", "mu_bulk_stderr", "I_bulk", "phi_bulk",
                           "n_closed", "n_valid", "particles", "steps", "run_wall_seconds", "particle_steps_per_second",
-                          "dt_over_tc", "seed"})
+                          "dt_over_tc", "seed", "fluid_viscosity", "angle_of_repose_deg", "flowing_layer_depth"})
       if (m.contains(k)) x[k] = m[k];
+    // A drum member: its profile across the flowing layer, from the member's own summary.json.
+    if (m.contains("angle_of_repose_deg") && m.contains("dir")) {
+      std::ifstream in(m["dir"].get<std::string>() + "/summary.json");
+      try {
+        const nlohmann::json summary = nlohmann::json::parse(in);
+        if (summary.contains("drum")) x["drum_profile"] = summary["drum"].value("profile", nlohmann::json::array());
+      } catch (const nlohmann::json::exception&) {
+        // unreadable: the member row keeps its angle; the profile plot leaves the member out
+      }
+    }
     r["members"].push_back(x);
   }
   r["points"] = sweep.at("points");
