@@ -13,6 +13,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/scene/scene.hpp"
 #include "core/util/atomic_file.hpp"
 #include "core/util/provenance.hpp"
 #include "core/verify/golden.hpp"
@@ -71,6 +72,16 @@ int cmd_validate(ValidateCommand& c) {
     o.inputs.push_back({in, !h5 && next < c.contacts.size() ? c.contacts[next++] : ""});
   }
   if (next < c.contacts.size()) throw std::invalid_argument("more --contacts files than LAMMPS inputs");
+  // `analysis: {drum: scene}` and the fluid's viscosity: from the regime's own scene of this size,
+  // the geometry and fluid the external run has to reproduce to be compared with the reference.
+  if (o.drum_from_scene || o.rheology.fluid_viscosity == 0) {
+    const auto size = g.sizes.find(c.size);
+    if (size == g.sizes.end()) throw std::invalid_argument(g.name + ": no size '" + c.size + "' in golden.yaml");
+    const Scene sc = load_scene_file(g.dir + "/" + size->second.scene);
+    if (o.drum_from_scene) o.drum = drum_of_scene(sc);
+    if (o.rheology.fluid_viscosity == 0)
+      o.rheology.fluid_viscosity = sc.fluid_viscosity > 0 ? sc.fluid_viscosity : (sc.lubrication ? sc.lubrication->viscosity : 0.0);
+  }
 
   const AnalyzeResult r = analyze(o);
   const nlohmann::json summary = summary_json(r, o);

@@ -57,3 +57,18 @@ TEST(Validate, LammpsExportPassesAndWrongUnitsFail) {
   EXPECT_EQ(run(common + " /nonexistent.lammpstrj", log), 2) << slurp(log);
   EXPECT_EQ(run("validate no_such_regime --root " + root.string() + " " + atoms, log), 2) << slurp(log);
 }
+
+// A drum regime (analysis: {drum: scene}): validate takes the drum's geometry from the regime's own
+// scene, so a run of the CI drum (the reference's seed 11, bit for bit with this binary) passes
+// every check, the angle of repose and the flowing layer included.
+TEST(Validate, TheCiDrumValidatesAgainstItsRegimeWithItsAngleOfRepose) {
+  const fs::path root = fs::path(::testing::TempDir()) / "validate_drum";
+  fs::create_directories(root);
+  const std::string golden = std::string(DEMCHECK_SOURCE_DIR) + "/golden";
+  const std::string h5 = (root / "drum.h5").string(), out = (root / "out").string(), log = (root / "log.txt").string();
+  ASSERT_EQ(run("run " + golden + "/drum_3d_dry/scene_ci.yaml --no-progress -o " + h5, log), 0) << slurp(log);
+  EXPECT_EQ(run("validate drum_3d_dry --root " + golden + " " + h5 + " -o " + out, log), 0) << slurp(log);
+  const std::string text = slurp(log);
+  EXPECT_NE(text.find("angle_of_repose"), std::string::npos) << text;
+  EXPECT_NE(text.find("flowing_layer_depth"), std::string::npos) << text;
+}
