@@ -228,6 +228,7 @@ class ContactLoop final : public ContactForces {
   void walls(System& sys, std::vector<SnapshotContact>* collect, Deepest& deepest) {
     Particles& p = sys.particles;
     const std::size_t n = p.size(), base = sys.list.pairs().size();
+    if (sys.walls.empty()) return;  // no scratch of 89 bytes a particle for nothing
     wall_buf_.resize(n);
     wall_live_.resize(n);
     for (std::size_t w = 0; w < sys.walls.size(); ++w) {
