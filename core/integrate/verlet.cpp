@@ -127,6 +127,16 @@ void VelocityVerlet::step_overdamped(std::vector<SnapshotContact>* collect) {
 // The walls' translation and drive, the Lees-Edwards offset, and the list's record of it.
 void VelocityVerlet::advance_boundaries(double dt) {
   System& s = sys_;
+  if (s.compress.active() && s.time < s.compress.duration) {
+    // Affine remap about the box's lower corner to the edges of the step's end.
+    const Vec3 l1 = s.compress.length_at(s.time + dt);
+    const Vec3 f = l1.cwiseQuotient(s.box.length);
+    Particles& p = s.particles;
+    DEMCHECK_PARALLEL_FOR(p.size())
+    for (std::size_t i = 0; i < p.size(); ++i) p.x[i] = s.box.lo + (p.x[i] - s.box.lo).cwiseProduct(f);
+    s.box.le_offset *= f.x();
+    s.box.length = l1;
+  }
   for (Wall& w : s.walls) w.point += dt * w.velocity;
   advance_walls(s, dt);
   s.box.advance(dt);

@@ -101,6 +101,7 @@ void restore_checkpoint(const std::string& path, System& s) {
   s.step0 = long(sc[3]);
   s.dt = sc[4];
   s.box.le_offset = sc[5];
+  if (s.compress.active()) s.box.length = s.compress.length_at(s.time);  // a function of time alone
   Particles& p = s.particles;
   const std::size_t n = p.size();
   p.x = get_vecs(r, "x", n, path);

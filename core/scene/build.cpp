@@ -274,6 +274,11 @@ System build_system(const Scene& sc, TimestepInfo* out) {
   const double d = mean_diameter(sc);
   s.box.lo = sc.origin;
   s.box.length = sc.domain;
+  if (sc.compress_duration > 0) {
+    if (!sc.walls.empty())
+      throw SceneError(sc.source + ": domain.compress remaps a periodic box without walls; this scene has walls");
+    s.compress = System::Compression{sc.domain, sc.compress_to, sc.compress_duration};
+  }
   if (sc.dimension == 2) {  // the slab: thickness one mean diameter, centred on y = 0
     s.box.lo.y() = -0.5 * d;
     s.box.length.y() = d;
@@ -321,7 +326,7 @@ System build_system(const Scene& sc, TimestepInfo* out) {
   // Periodic axes must hold the interaction range twice, or the minimum image is ambiguous.
   const double reach = 2.0 * s.particles.max_radius() + s.list.skin();
   for (int a = 0; a < 3; ++a)
-    if (s.box.periodic[a] && s.box.length[a] < 2.0 * reach)
+    if (s.box.periodic[a] && std::min(s.box.length[a], s.compress.active() ? s.compress.to[a] : s.box.length[a]) < 2.0 * reach)
       throw SceneError(fmt::format("{}: domain: the periodic {} edge {:.4g} is shorter than twice the interaction range "
                                    "(largest diameter + skin = {:.4g})", sc.source, "xyz"[a], s.box.length[a], reach));
 

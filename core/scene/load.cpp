@@ -151,6 +151,19 @@ void load_domain(const MapReader& m, Scene& sc) {
       sc.periodic[k] = true;
     }
   }
+  if (auto c = m.optional_map("compress")) {
+    const std::vector<double> to = c->list<double>("to", static_cast<std::size_t>(sc.dimension));
+    sc.compress_to = sc.dimension == 2 ? Vec3(to[0], sc.domain.y(), to[1]) : Vec3(to[0], to[1], to[2]);
+    sc.compress_duration = c->positive<double>("duration");
+    c->finish();
+    for (int a = 0; a < 3; ++a) {
+      if (sc.dimension == 2 && a == 1) continue;
+      if (!(sc.compress_to[a] > 0))
+        throw m.error("compress", "expected positive target edges in 'to'");
+      if (sc.compress_to[a] != sc.domain[a] && !sc.periodic[a])
+        throw m.error("compress", fmt::format("the box can only be compressed along periodic axes; {} is not periodic", "xyz"[a]));
+    }
+  }
   if (auto le = m.optional_map("lees_edwards")) {
     sc.lees_edwards_rate = le->required<double>("shear_rate");
     le->finish();

@@ -85,6 +85,8 @@ struct Scene {
   Vec3 domain = Vec3::Ones();        // box edges (2D: y edge = slab thickness = mean diameter)
   Vec3 origin = Vec3::Zero();
   bool periodic[3] = {false, false, false};
+  Vec3 compress_to = Vec3::Zero();    // domain.compress.to (2D: y = the slab)
+  double compress_duration = 0;      // domain.compress.duration: > 0 compresses the box affinely
   double lees_edwards_rate = 0;      // > 0: Lees-Edwards images with this shear rate
   std::vector<WallSpec> walls;
   std::optional<Vec3> gravity;

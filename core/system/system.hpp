@@ -53,6 +53,18 @@ struct System {
     bool active() const { return bottom >= 0 && top >= 0; }
   } drive;
   std::vector<Wall> walls;
+  // Affine compression of a periodic box (domain.compress): the edges go linearly from `from` to
+  // `to` over [0, duration], positions and the Lees-Edwards offset remapped with them; the edges
+  // are a function of time alone, so a restart recomputes them.
+  struct Compression {
+    Vec3 from = Vec3::Zero(), to = Vec3::Zero();
+    double duration = 0.0;
+    bool active() const { return duration > 0; }
+    Vec3 length_at(double t) const {
+      const double u = t >= duration ? 1.0 : (t <= 0 ? 0.0 : t / duration);
+      return from + u * (to - from);
+    }
+  } compress;
   ContactModel model;
   ContactScheme scheme = ContactScheme::Consistent;
   // > 0: overdamped dynamics of the eta_f -> infinity suspension (time.scheme: overdamped; see
