@@ -2,7 +2,7 @@
 // Checkpoint and restart: 2N steps in one run equal N steps + checkpoint + N resumed steps, bit for
 // bit in every particle array, for scenes that exercise every piece of state: Lees-Edwards with
 // friction (pair histories, image offset, the Consistent scheme's previous forces), and the shear
-// cell (glued groups, a pressure-controlled wall, the drive).
+// cell (glued groups, a pressure-controlled wall, the drive), and a box being compressed.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -69,7 +69,13 @@ TEST(Restart, SplitRunIsBitIdenticalToOneRun) {
     std::string text;
     std::int64_t n;
   };
-  for (const Case& c : {Case{"Lees-Edwards shear", embedded_scene_text("default"), 1500}, Case{"shear cell", kCell, 1500}}) {
+  // The Lees-Edwards golden cell with its compression shortened to 2 time units: both halves of
+  // 2 x 1500 steps (dt ~ 5e-4) fall inside the compression, so the resumed run must recompute the
+  // box edges from the time.
+  std::string compressing = embedded_scene_text("golden_dry_shear_2d_le_ci");
+  compressing.replace(compressing.find("duration: 20}"), 13, "duration: 2}");
+  for (const Case& c : {Case{"Lees-Edwards shear", embedded_scene_text("default"), 1500}, Case{"shear cell", kCell, 1500},
+                        Case{"compressing Lees-Edwards box", compressing, 1500}}) {
     // Unique per process: another build's suite may run at the same time in the same /tmp.
     const std::string ckpt = dir + "/restart_" + std::to_string(getpid()) + ".ckpt.h5";
     const Snapshot whole = run_to(c.text, 2 * c.n, "", "");
