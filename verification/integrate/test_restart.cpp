@@ -37,6 +37,10 @@ Snapshot run_to(const std::string& text, std::int64_t steps, const std::string& 
   sc.steps = steps;
   sc.duration = 0;
   sc.output_every = 0;
+  // No files in the working directory: ctest runs the tests in parallel there, and two tests
+  // writing the embedded default's default.h5 at once collide on HDF5's file lock.
+  sc.output_file.clear();
+  sc.lammps_dump.clear();
   Snapshot last;
   RunOptions o;
   o.progress = false;
