@@ -212,7 +212,11 @@ CrosscheckReport crosscheck_lammps(const Scene& sc0, const CrosscheckOptions& o)
   const Particles& ps = sys.particles;
   std::size_t nfree = 0;
   for (std::size_t i = 0; i < ps.size(); ++i) nfree += ps.is_free(i) ? 1 : 0;
-  const bool impact = ps.size() <= 2 && nfree == ps.size() && (ps.size() == 2 || !sys.walls.empty());
+  // Impact rows measure against one flat wall at rest or sliding; a grain in a drum (cylinder, or
+  // turning caps) is compared as particles.
+  bool flat_walls = true;
+  for (const Wall& w : sys.walls) flat_walls = flat_walls && w.shape == Wall::Shape::Plane && !w.rotates();
+  const bool impact = ps.size() <= 2 && nfree == ps.size() && (ps.size() == 2 || !sys.walls.empty()) && flat_walls;
   const bool bulk = !impact && nfree >= o.bulk_min_grains;
   const std::int64_t S = o.steps > 0 ? o.steps : scene_steps(sc0, sys.dt);
   const std::int64_t K = impact ? S : std::min<std::int64_t>(S, o.check_step > 0 ? o.check_step : 300);
@@ -284,7 +288,8 @@ CrosscheckReport crosscheck_lammps(const Scene& sc0, const CrosscheckOptions& o)
   for (std::size_t i = 0; i < ps.size(); ++i) v_ref = std::max(v_ref, ps.v[i].norm());
   v_ref = std::max(v_ref, 0.5 * std::fabs(sys.box.le_velocity()));
   for (const RigidGroup& gr : sys.groups) v_ref = std::max(v_ref, gr.velocity.norm());
-  for (const Wall& w : sys.walls) v_ref = std::max(v_ref, w.velocity.norm());
+  for (const Wall& w : sys.walls)
+    v_ref = std::max(v_ref, w.velocity.norm() + (w.shape == Wall::Shape::Cylinder ? w.omega.norm() * w.radius : 0.0));
   const double d = 2.0 * ps.max_radius();
   if (sc0.gravity) v_ref = std::max(v_ref, std::sqrt(sc0.gravity->norm() * d));
   if (!(v_ref > 0)) v_ref = 1.0;

@@ -20,6 +20,8 @@
 
 namespace demcheck {
 
+struct System;
+
 // A scene (or a part of it) that LAMMPS cannot run as the core does. key(): the scene key.
 class TranslateError : public std::runtime_error {
  public:
@@ -83,6 +85,11 @@ struct LammpsDeck {
 
 // Throws TranslateError (key + what LAMMPS lacks) or SceneError (a scene that does not build).
 LammpsDeck translate_to_lammps(const Scene& scene, const TranslateOptions& options = {});
+// The same for a state the core has reached (a System built from `scene` and run for s.step steps):
+// LAMMPS continues from its positions, velocities, spins, walls and Lees-Edwards offset, for
+// options.steps steps (0: the rest of the scene). Tangential contact histories do not carry over
+// (LAMMPS starts them at 0), so with friction the deck is approximate (notes).
+LammpsDeck translate_state_to_lammps(const Scene& scene, const System& state, const TranslateOptions& options = {});
 
 // One row of the mapping: scene key (and value), the LAMMPS side, the rule, when it is exact.
 struct MappingRow {

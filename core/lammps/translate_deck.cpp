@@ -47,7 +47,14 @@ std::string data_file(const Scene& sc, const System& s) {
   t += fmt::format("{} atoms\n2 atom types\n\n", p.size());
   for (int a = 0; a < 3; ++a)
     t += fmt::format("{} {} {}lo {}hi\n", num(lo[a]), num(lo[a] + len[a]), "xyz"[a], "xyz"[a]);
-  if (s.box.lees_edwards) t += "0 0 0 xy xz yz\n";
+  if (s.box.lees_edwards) {
+    // the state's image offset, folded into LAMMPS's allowed tilt range [-Lx/2, Lx/2]
+    const double lx = s.box.length.x();
+    double tilt = std::fmod(s.box.le_offset, lx);
+    if (tilt > 0.5 * lx) tilt -= lx;
+    if (tilt < -0.5 * lx) tilt += lx;
+    t += D == 2 ? fmt::format("{} 0 0 xy xz yz\n", num(tilt)) : fmt::format("0 {} 0 xy xz yz\n", num(tilt));
+  }
   t += "\nAtoms # sphere\n\n";
   for (std::size_t i = 0; i < p.size(); ++i) {
     const Vec3 x = to_lammps_frame(p.x[i], D);
@@ -77,12 +84,53 @@ std::string coefficients(const LammpsParameters& q, double gamman, double gammat
                      q.limit_damping ? " limit_damping" : "");
 }
 
+// A turning plane or a cylinder: a LAMMPS region (rotating rigidly with the wall's omega about its
+// centre; a cylinder open at both ends, as the core's is infinite) and fix wall/gran/region on it.
+std::string region_wall(const Wall& w, std::size_t k, const Box& box, int D, double dt, const std::string& style,
+                        const std::string& coeffs) {
+  std::string t;
+  std::string shape;
+  if (w.shape == Wall::Shape::Cylinder) {
+    const Vec3 axis = to_lammps_frame(w.normal, D), c = to_lammps_frame(w.point, D);
+    int a = 0;
+    for (int q = 0; q < 3; ++q)
+      if (axis[q] != 0) a = q;
+    const int c1 = a == 0 ? 1 : 0, c2 = a == 2 ? 1 : 2;
+    // this LAMMPS takes no INF bounds here: open ends one box length beyond the box
+    const Vec3 lo = to_lammps_frame(box.lo, D), len = to_lammps_frame(box.length, D);
+    shape = fmt::format("cylinder {} {} {} {} {} {} side in open 1 open 2", "xyz"[a], num(c[c1]), num(c[c2]),
+                        num(w.radius), num(lo[a] - len[a]), num(lo[a] + 2.0 * len[a]));
+  } else {
+    const Vec3 n = to_lammps_frame(w.normal, D), x = to_lammps_frame(w.point, D);
+    shape = fmt::format("plane {} {} {} {} {} {} side in", num(x.x()), num(x.y()), num(x.z()), num(n.x()), num(n.y()),
+                        num(n.z()));
+  }
+  std::string rotate;
+  if (w.rotates()) {
+    // Right-handed about the pseudovector omega in LAMMPS's frame; theta(step n) = |omega| n dt.
+    // The axis must be a unit vector: Region::set_velocity multiplies the angular rate by the axis
+    // as given, not by its normalised copy (an axis (0, 0.2, 0) would turn the wall 5 times slower).
+    const Vec3 om = to_lammps_frame_pseudo(w.omega, D), c = to_lammps_frame(w.center, D);
+    const Vec3 u = om.normalized();
+    t += fmt::format("variable theta{} equal {}*step*{}\n", k, num(om.norm()), num(dt));
+    rotate = fmt::format(" rotate v_theta{} {} {} {} {} {} {}", k, num(c.x()), num(c.y()), num(c.z()), num(u.x()),
+                         num(u.y()), num(u.z()));
+  }
+  t += fmt::format("region wall{} {}{} units box\n", k, shape, rotate);
+  t += fmt::format("fix wall{} free wall/gran/region {} {} region wall{}  # {}\n", k, style, coeffs, k, w.name);
+  return t;
+}
+
 }  // namespace
 
 LammpsDeck translate_to_lammps(const Scene& sc, const TranslateOptions& opt) {
   System s = build_system(sc);
   apply_shear_drive(s);  // a drive's wall speeds (constant without pressure control)
   sync_glued_velocities(s);
+  return translate_state_to_lammps(sc, s, opt);
+}
+
+LammpsDeck translate_state_to_lammps(const Scene& sc, const System& s, const TranslateOptions& opt) {
   lammps_detail::check_expressible(sc, s);
   lammps_detail::Derived der = lammps_detail::derive_parameters(sc, s, opt);
   const LammpsParameters& q = der.params;
@@ -96,7 +144,7 @@ LammpsDeck translate_to_lammps(const Scene& sc, const TranslateOptions& opt) {
   deck.same_time_scheme = der.same_time_scheme;
   deck.dimension = D;
   deck.dt = s.dt;
-  deck.steps = opt.steps > 0 ? opt.steps : scene_steps(sc, s.dt);
+  deck.steps = opt.steps > 0 ? opt.steps : std::max<std::int64_t>(0, scene_steps(sc, s.dt) - s.step);
   deck.dump_every = opt.dump_every > 0 ? opt.dump_every
                     : sc.output_every > 0 ? std::max<std::int64_t>(1, std::llround(sc.output_every / s.dt))
                                           : deck.steps;
@@ -151,6 +199,11 @@ LammpsDeck translate_to_lammps(const Scene& sc, const TranslateOptions& opt) {
   const std::string wall_style = q.pair_style == "gran/hooke/history" ? "hooke/history" : "hertz/history";
   for (std::size_t k = 0; k < s.walls.size(); ++k) {
     const Wall& w = s.walls[k];
+    const std::string coeffs = coefficients(q, q.gamman_wall, q.gammat_wall);
+    if (w.shape == Wall::Shape::Cylinder || w.rotates()) {
+      t += region_wall(w, k, s.box, D, s.dt, wall_style, coeffs);
+      continue;
+    }
     int axis = 0;
     for (int a = 0; a < 3; ++a)
       if (w.normal[a] != 0) axis = a;
@@ -159,9 +212,8 @@ LammpsDeck translate_to_lammps(const Scene& sc, const TranslateOptions& opt) {
     std::string shear;
     for (int a = 0; a < 3; ++a)
       if (w.velocity[a] != 0) shear = fmt::format(" shear {} {}", "xyz"[lammps_axis(a, D)], num(w.velocity[a]));
-    line(fmt::format("fix wall{} free wall/gran {} {} {}plane {} {}{}  # {}", k, wall_style,
-                     coefficients(q, q.gamman_wall, q.gammat_wall), "xyz"[la], w.normal[axis] > 0 ? at : "NULL",
-                     w.normal[axis] > 0 ? "NULL" : at, shear, w.name));
+    line(fmt::format("fix wall{} free wall/gran {} {} {}plane {} {}{}  # {}", k, wall_style, coeffs, "xyz"[la],
+                     w.normal[axis] > 0 ? at : "NULL", w.normal[axis] > 0 ? "NULL" : at, shear, w.name));
   }
   if (sc.gravity && sc.gravity->norm() > 0) {
     const Vec3 g = to_lammps_frame(*sc.gravity, D);
@@ -170,7 +222,14 @@ LammpsDeck translate_to_lammps(const Scene& sc, const TranslateOptions& opt) {
   if (s.box.lees_edwards) {
     // tilt(step n) = gdot L (n + 1) dt: the ghosts that step n+1's forces see then carry the core's
     // offset gdot L t_{n+1}; erate would leave them one step behind (fix deform acts at end of step).
-    line(fmt::format("variable le_tilt equal {}*(step+1)*{}", num(deck.le_velocity), num(s.dt)));
+    // A state taken mid-run starts from its own offset (the data file's tilt); LAMMPS counts steps from 0.
+    const double lx = s.box.length.x();
+    double tilt0 = std::fmod(s.box.le_offset, lx);
+    if (tilt0 > 0.5 * lx) tilt0 -= lx;
+    if (tilt0 < -0.5 * lx) tilt0 += lx;
+    line(tilt0 == 0 ? fmt::format("variable le_tilt equal {}*(step+1)*{}", num(deck.le_velocity), num(s.dt))
+                    : fmt::format("variable le_tilt equal {}+{}*(step+1)*{}", num(tilt0), num(deck.le_velocity),
+                                  num(s.dt)));
     line(fmt::format("variable le_rate equal {}", num(deck.le_velocity)));
     line(fmt::format("fix lees_edwards all deform 1 {} variable v_le_tilt v_le_rate remap v", D == 2 ? "xy" : "xz"));
   }
@@ -203,8 +262,25 @@ LammpsDeck translate_to_lammps(const Scene& sc, const TranslateOptions& opt) {
   deck.notes.push_back(fmt::format("dt = {} ({} steps): LAMMPS runs without the core's stability checks (overlap, "
                                    "runaway speed).", num(s.dt), deck.steps));
   if (!s.walls.empty())
-    deck.notes.push_back("plane-wall contacts (fix wall/gran) are not pair interactions: they are absent from LAMMPS's "
-                         "contacts.dump, so its contact stress misses them.");
+    deck.notes.push_back("wall contacts (fix wall/gran, fix wall/gran/region) are not pair interactions: they are absent "
+                         "from LAMMPS's contacts.dump, so its contact stress misses them.");
+  for (const Wall& w : s.walls)
+    if (w.rotates()) {
+      deck.notes.push_back("turning walls: LAMMPS's region takes its angular velocity from the change of its angle over "
+                           "the last step, so it is 0 in the set-up force call of step 0 (the core's is omega from the "
+                           "start); a generated packing starts clear of every wall, so only a state with wall contacts "
+                           "at its first step feels it.");
+      break;
+    }
+  if (s.step > 0) {
+    deck.notes.push_back(fmt::format("started from the core's state at step {} (t = {}); LAMMPS counts steps and time from "
+                                     "0.", s.step, num(s.time)));
+    if (s.model.tangential == ContactModel::Tangential::History) {
+      deck.exact = false;
+      deck.notes.push_back("approximate: LAMMPS starts every contact's tangential history from 0, where the core's "
+                           "contacts carry theirs: the trajectories part from the first step (bulk rows only).");
+    }
+  }
   if (deck.contacts)
     deck.notes.push_back("LAMMPS's compute pair/local recomputes contact forces at output from end-of-step velocities; "
                          "with dashpots they differ slightly from the forces that moved the grains (the core's).");

@@ -62,12 +62,29 @@ const std::vector<MappingRow>& lammps_mapping_table() {
       {"walls: plane", "fix wall/gran hooke/history (or hertz/history) ... xplane/yplane/zplane lo NULL (or NULL hi) [shear dim v]",
        "axis-aligned only; m_eff = m_i (gamman for walls computed with it)",
        "axis-aligned, on a non-periodic axis, moving only along the plane (one component); else refused"},
+      {"walls: cylinder", "region cylinder dim c1 c2 R lo hi side in open 1 open 2 units box + fix wall/gran/region",
+       "axis x, y or z (2D: the core's y is LAMMPS's z); open ends one box length beyond the box; m_eff = m_i",
+       "linear law: always; Hertz: approximate (LAMMPS's concave wall radius -2 R_c gives R_eff = R 2R_c/(2R_c - R), "
+       "the core R_eff = R), refused unless allow_approximate"},
+      {"walls[].rotation_rate (plane or cylinder)",
+       "variable theta equal |omega|*step*dt; region ... rotate v_theta cx cy cz ux uy uz; fix wall/gran/region",
+       "right-handed about the unit vector of omega in LAMMPS's frame (2D: omega_LAMMPS = -P omega); the unit axis "
+       "matters: Region::set_velocity multiplies the rate by the axis as given",
+       "from step 1 (LAMMPS's region has omega 0 in the set-up force call: only contacts at t = 0 feel it); a turning "
+       "wall that also translates is refused"},
       {"walls: glued", "group, fix move linear v, fix freeze, neigh_modify exclude group glued glued",
        "excluded from nve/sphere; fix freeze makes LAMMPS use m_eff = m_free for free-glued pairs as the core",
        "constant velocity (drive without pressure included); pressure-controlled walls are refused"},
       {"particles.list[].fixed: true", "as a glued wall at rest", "", "always"},
       {"forces: gravity", "fix gravity magnitude(g) vector gx gy gz (free grains)", "", "always"},
       {"neighbor.skin", "neighbor skin bin; neigh_modify delay 0 every 1 check yes", "", "always"},
+      {"forces: viscous_drag, lubrication; time.scheme: overdamped", "—",
+       "no counterpart in the GRANULAR package of this version", "refused (forces.viscous_drag, forces.lubrication, "
+       "time.scheme)"},
+      {"domain.compress", "—",
+       "fix deform remaps positions (remap x) or boundary velocities (remap v), not both: a box compressed while it "
+       "shears is not expressible", "refused while the compression runs; translate_state_to_lammps continues a state "
+       "after it (the box at its final size, the image offset as the data file's tilt)"},
       {"output", "dump custom (id type radius mass x y z vx vy vz omegax omegay omegaz, %.17g, time yes) "
                  "+ dump local (docs/lammps_dumps.md)",
        "", "wall/gran contacts are not in the dump local (not pair interactions)"},
@@ -215,6 +232,25 @@ Derived derive_parameters(const Scene& sc, const System& s, const TranslateOptio
     d.notes.push_back("approximate: " + what + ".");
   }
 
+  // A concave cylinder under Hertz: fix wall/gran/region gives the contact the wall radius -2 R_c,
+  // so LAMMPS's R_eff = R 2R_c / (2R_c - R); the core keeps R_eff = R (the LIGGGHTS mesh rule).
+  // The linear law does not see R_eff.
+  for (std::size_t k = 0, rigid = 0; k < sc.walls.size() && !linear; ++k) {
+    if (sc.walls[k].type == "glued") continue;
+    const Wall& w = s.walls[rigid++];
+    if (w.shape != Wall::Shape::Cylinder) continue;
+    const double r = ps.max_radius(), ratio = std::sqrt(2.0 * w.radius / (2.0 * w.radius - r));
+    const std::string what = fmt::format(
+        "Hertz on the concave cylinder '{}' (R_c = {:.6g}): fix wall/gran/region uses a wall radius -2 R_c, so its "
+        "contacts are stiffer than the core's (R_eff = R) by up to sqrt(2R_c / (2R_c - R)) = {:.6g} for R = {:.6g}",
+        w.name, w.radius, ratio, r);
+    if (!opt.allow_approximate)
+      throw TranslateError(fmt::format("walls[{}].type", k),
+                           what + ". Use law: linear (exact), or allow approximate translations (--allow-approximate)");
+    d.exact = false;
+    d.notes.push_back("approximate: " + what + ".");
+  }
+
   const bool dashpot = p.gamman > 0 || p.gammat > 0 || p.gamman_wall > 0 || p.gammat_wall > 0;
   if (s.scheme == ContactScheme::Consistent && dashpot) {
     d.same_time_scheme = false;
@@ -230,7 +266,23 @@ Derived derive_parameters(const Scene& sc, const System& s, const TranslateOptio
 }
 
 void check_expressible(const Scene& sc, const System& s) {
-  int plane = 0, glued = 0;
+  // Physics the GRANULAR package of this LAMMPS has no counterpart for: refused, never dropped.
+  if (sc.scheme == "overdamped")
+    throw TranslateError("time.scheme", "overdamped dynamics (the Stokes drag balances the forces, no inertia) has no "
+                                        "LAMMPS integrator for granular particles in this version");
+  if (sc.fluid_viscosity > 0)
+    throw TranslateError("forces.viscous_drag",
+                         "Stokes drag and torque against the imposed affine flow: LAMMPS's fix viscous drags against rest "
+                         "and has no torque against the flow's rotation");
+  if (sc.lubrication)
+    throw TranslateError("forces.lubrication", "the Ness & Sun squeeze, shear and pump lubrication with its cut-offs has "
+                                               "no pair style combinable with gran/*/history in this LAMMPS");
+  if (s.compress.active() && s.time < s.compress.duration)
+    throw TranslateError("domain.compress",
+                         "a box compressed while it shears: LAMMPS's fix deform remaps either the positions (remap x) or "
+                         "the boundary velocities (remap v), not both; translate the state after the compression "
+                         "(translate_state_to_lammps)");
+  int rigid = 0;
   for (std::size_t k = 0; k < sc.walls.size(); ++k) {
     const WallSpec& w = sc.walls[k];
     const std::string key = fmt::format("walls[{}]", k);
@@ -240,29 +292,31 @@ void check_expressible(const Scene& sc, const System& s) {
                              "a pressure-controlled glued wall (z free under a confining stress) is not translated: "
                              "LAMMPS would need fix rigid with fix aveforce, whose integration differs from the core's "
                              "wall drive");
-      ++glued;
       continue;
     }
-    const Wall& pw = s.walls[static_cast<std::size_t>(plane++)];
-    if (pw.shape == Wall::Shape::Cylinder)
-      throw TranslateError(key + ".type",
-                           "a cylinder wall (a drum) is not translated yet: LAMMPS would need fix wall/gran/region on a "
-                           "region cylinder with its rotation; this translator writes flat fix wall/gran walls only");
-    if (pw.rotates())
-      throw TranslateError(key + ".rotation_rate",
-                           "a turning plane wall: fix wall/gran can only translate or wiggle a flat wall, not turn it "
-                           "about its normal");
+    const Wall& pw = s.walls[static_cast<std::size_t>(rigid++)];
     int axis = -1, nonzero = 0;
     for (int a = 0; a < 3; ++a)
       if (pw.normal[a] != 0) axis = a, ++nonzero;
+    const bool cylinder = pw.shape == Wall::Shape::Cylinder;
     if (nonzero != 1 || std::fabs(std::fabs(pw.normal[axis]) - 1.0) > 0)
-      throw TranslateError(key + ".normal",
-                           "LAMMPS fix wall/gran has flat walls only along x, y or z (xplane, yplane, zplane); this "
-                           "wall's normal is not axis-aligned (fix wall/gran/region with a rotated region is not "
-                           "translated)");
-    if (s.box.periodic[axis])
+      throw TranslateError(key + (cylinder ? ".axis" : ".normal"),
+                           cylinder ? "LAMMPS region cylinder has its axis along x, y or z only; this one is oblique"
+                                    : "LAMMPS fix wall/gran has flat walls only along x, y or z (xplane, yplane, "
+                                      "zplane); this wall's normal is not axis-aligned (an oblique region plane is not "
+                                      "translated)");
+    if (cylinder) {
+      for (int a = 0; a < 3; ++a)
+        if (a != axis && s.box.periodic[a])
+          throw TranslateError(key + ".axis", fmt::format("a cylinder across the periodic axis {}: its region would "
+                                                          "not be periodic in LAMMPS", "xyz"[a]));
+    } else if (s.box.periodic[axis]) {
       throw TranslateError(key + ".normal", fmt::format("a wall normal to the periodic axis {}: LAMMPS fix wall/gran "
                                                         "refuses a wall in a periodic dimension", "xyz"[axis]));
+    }
+    if ((cylinder || pw.rotates()) && pw.velocity.squaredNorm() > 0)
+      throw TranslateError(key + ".velocity", "a turning or cylindrical wall that also translates: the region would "
+                                              "need move and rotate together, which this translator does not write");
     if (pw.velocity[axis] != 0)
       throw TranslateError(key + ".velocity",
                            "a plane wall moving along its normal: fix wall/gran can only wiggle (oscillate) a wall, "
@@ -276,7 +330,6 @@ void check_expressible(const Scene& sc, const System& s) {
   if (s.drive.active())
     for (const RigidGroup& g : s.groups)
       if (g.pressure > 0) throw TranslateError("drive.mean_shear_rate", "a drive with a pressure-controlled wall");
-  (void)glued;
 }
 
 }  // namespace lammps_detail

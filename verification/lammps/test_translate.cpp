@@ -6,6 +6,8 @@
 #include <cmath>
 #include <sstream>
 
+#include <fmt/format.h>
+
 #include "core/lammps/run_lammps.hpp"
 #include "core/lammps/translate.hpp"
 #include "core/model/damping.hpp"
@@ -217,6 +219,68 @@ TEST(TranslateTable, WallsLammpsCannotExpressAreRefusedByKey) {
   EXPECT_EQ(refused_key(wall("{type: plane, normal: [1, 0, 0], point: [-2, 0, 0]}", ", periodic: [x]"), &what),
             "walls[0].normal");
   EXPECT_TRUE(has(what, "periodic")) << what;
+}
+
+// Drums: a turning cylinder and a turning plane become rotating regions under fix wall/gran/region,
+// about a unit axis (Region::set_velocity scales the rate by the axis as given), with
+// theta = |omega| step dt. Hertz on the concave cylinder is approximate (LAMMPS's wall radius
+// -2 R_c), refused unless allowed.
+TEST(TranslateTable, DrumWallsAreRotatingRegions) {
+  const auto drum = [](const std::string& law) {
+    return "scene: d\ndimension: 3\ndomain: {size: [11, 3, 11]}\n"
+           "particles:\n  list: [{position: [5.5, 1.5, 2], radius: 0.5}]\n"
+           "contact:\n  normal: {law: " + law + ", stiffness: 1000, damping: lammps_gamman, gamman: 5}\n"
+           "walls:\n"
+           "  - {type: cylinder, name: drum, axis: [0, 1, 0], point: [5.5, 0, 5.5], radius: 5, rotation_rate: 0.25}\n"
+           "  - {type: plane, name: cap, normal: [0, -1, 0], point: [5.5, 3, 5.5], rotation_rate: -0.25}\n"
+           "time: {dt: 1e-3, steps: 10, scheme: lammps}\n";
+  };
+  const LammpsDeck d = translate_to_lammps(scene(drum("linear")));
+  EXPECT_TRUE(d.exact);
+  const std::string in = squeeze(d.input);
+  EXPECT_TRUE(has(in, "variable theta0 equal 0.25*step*0.001")) << in;
+  EXPECT_TRUE(has(in, "region wall0 cylinder y 5.5 5.5 5 -3 6 side in open 1 open 2 rotate v_theta0 5.5 0 5.5 0 1 0 "
+                      "units box")) << in;
+  EXPECT_TRUE(has(in, "fix wall0 free wall/gran/region hooke/history")) << in;
+  // the cap's normal -y turning at -0.25 about it is omega = +0.25 y: the same unit axis
+  EXPECT_TRUE(has(in, "region wall1 plane 5.5 3 5.5 0 -1 0 side in rotate v_theta1 5.5 3 5.5 -0 1 -0 units box")) << in;
+  std::string what;
+  EXPECT_EQ(refused_key(drum("hertz"), &what), "walls[0].type");
+  EXPECT_TRUE(has(what, "-2 R_c")) << what;
+  TranslateOptions approx;
+  approx.allow_approximate = true;
+  const LammpsDeck h = translate_to_lammps(scene(drum("hertz")), approx);
+  EXPECT_FALSE(h.exact);
+  // sqrt(2 R_c / (2 R_c - R)) = sqrt(10 / 9.5)
+  bool noted = false;
+  for (const std::string& n : h.notes) noted = noted || has(n, fmt::format("{:.6g}", std::sqrt(10.0 / 9.5)));
+  EXPECT_TRUE(noted);
+  EXPECT_TRUE(has(h.input, "wall/gran/region hertz/history"));
+}
+
+// Physics with no counterpart in LAMMPS's GRANULAR package is refused by its key, never dropped.
+TEST(TranslateTable, FluidForcesOverdampedDynamicsAndCompressionAreRefusedByKey) {
+  const std::string base = "scene: f\ndimension: 3\ndomain: {size: [6, 6, 6], periodic: [x, y, z], "
+                           "lees_edwards: {shear_rate: 0.1}COMPRESS}\n"
+                           "particles: {count: 20, diameter: {mean: 1.0}, seed: 1}\n"
+                           "contact:\n  normal: {law: linear, stiffness: 1000, damping: lammps_gamman, gamman: 5}\n"
+                           "FORCES"
+                           "time: {dt: 1e-3, steps: 10SCHEME}\n";
+  const auto with = [&](const std::string& compress, const std::string& forces, const std::string& scheme) {
+    std::string t = base;
+    t.replace(t.find("COMPRESS"), 8, compress);
+    t.replace(t.find("FORCES"), 6, forces);
+    t.replace(t.find("SCHEME"), 6, scheme);
+    return t;
+  };
+  EXPECT_EQ(refused_key(with("", "", "")), "(accepted)");
+  EXPECT_EQ(refused_key(with("", "forces: [{viscous_drag: {viscosity: 0.1}}]\n", "")), "forces.viscous_drag");
+  EXPECT_EQ(refused_key(with("", "forces: [{lubrication: {viscosity: 0.01}}]\n", "")), "forces.lubrication");
+  EXPECT_EQ(refused_key(with("", "forces: [{viscous_drag: {viscosity: 10}}]\n", ", scheme: overdamped")),
+            "time.scheme");
+  std::string what;
+  EXPECT_EQ(refused_key(with(", compress: {to: [5, 5, 5], duration: 1}", "", ""), &what), "domain.compress");
+  EXPECT_TRUE(has(what, "remap")) << what;
 }
 
 const char* kGlued2d = R"(
