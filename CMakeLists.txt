@@ -48,13 +48,14 @@ if(DEMCHECK_OPENMP)
   find_package(OpenMP COMPONENTS CXX QUIET)
 endif()
 
-# Provenance baked into every output: git revision, compiler and flags.
-execute_process(COMMAND git describe --always --dirty --abbrev=12
-                WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
-                OUTPUT_VARIABLE DEMCHECK_GIT_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT DEMCHECK_GIT_REVISION)
-  set(DEMCHECK_GIT_REVISION "unknown")
-endif()
+# Provenance baked into every output: compiler and flags (configure time), and the git revision,
+# refreshed at every build (a header rewritten only when the revision changes).
+add_custom_target(demcheck_git_revision
+                  COMMAND ${CMAKE_COMMAND} -DSRC=${CMAKE_SOURCE_DIR}
+                          -DOUT=${CMAKE_BINARY_DIR}/generated/core/git_revision.hpp
+                          -P ${CMAKE_SOURCE_DIR}/cmake/git_revision.cmake
+                  BYPRODUCTS ${CMAKE_BINARY_DIR}/generated/core/git_revision.hpp
+                  COMMENT "git revision for the provenance")
 string(TOUPPER "${CMAKE_BUILD_TYPE}" _bt)
 set(DEMCHECK_CXX_FLAGS "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${_bt}} -Wall -Wextra -ffp-contract=off")
 if(DEMCHECK_SANITIZE)

@@ -50,6 +50,7 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${DEMCHECK_EMBEDD
              ${DEMCHECK_GOLDEN_CI_SCENES} ${DEMCHECK_EMBEDDED_SWEEPS} ${DEMCHECK_REPORT_SCRIPTS})
 
 add_library(demcheck_core STATIC ${DEMCHECK_CORE_SOURCES} ${_emb})
+add_dependencies(demcheck_core demcheck_git_revision)
 target_include_directories(demcheck_core PUBLIC ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
 target_include_directories(demcheck_core SYSTEM PUBLIC ${HDF5_INCLUDE_DIRS})
 target_link_libraries(demcheck_core PUBLIC Eigen3::Eigen ${HDF5_C_LIBRARIES} yaml-cpp::yaml-cpp

@@ -5,6 +5,7 @@
 
 #include <string>
 
+#include "core/git_revision.hpp"
 #include "core/provenance_build.hpp"
 #include "core/util/threads.hpp"
 
