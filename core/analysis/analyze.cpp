@@ -154,6 +154,11 @@ AnalyzeResult analyze(const AnalyzeOptions& opt) {
   for (std::size_t k = 0; k < refs.size(); ++k) {
     Snapshot s = k == 0 ? first : sources[refs[k].source]->read(refs[k].frame);
     if (k > 0 && opt.plane_xy) lammps_xy_to_xz(s);  // the first frame was mapped above
+    if (s.box.le_gradient != 2 && s.box.le_offset != 0.0)
+      throw std::invalid_argument(fmt::format(
+          "{}: the box has an xy tilt (a Lees-Edwards gradient along y): that is LAMMPS's 2D box, give --plane-xy "
+          "(a 3D shear with its gradient along y is not supported: the core's gradient is z)",
+          sources[refs[k].source]->describe().value("path", std::string("input"))));
     if (opt.dimension != 0) s.dimension = opt.dimension;
     if (std::isfinite(opt.le_shear_rate)) s.box.le_velocity = opt.le_shear_rate * s.box.length.z();
     bool massless = true;

@@ -8,6 +8,7 @@
 #include <iostream>
 
 #include "core/integrate/run.hpp"
+#include "core/io/checkpoint.hpp"
 #include "core/lammps/run_lammps.hpp"
 #include "core/scene/embedded.hpp"
 #include "core/util/input_error.hpp"
@@ -25,11 +26,22 @@ Scene load_scene_arg(const std::string& arg) {
   throw InputError(arg, 0, 0, "", "no embedded scene of that name (demcheck scenes lists them)");
 }
 
-int translate_only(const Scene& sc, const CrosscheckOptions& o) {
+int translate_only(const Scene& sc, const CrosscheckOptions& o, const std::string& resume) {
   TranslateOptions to;
   to.allow_approximate = o.allow_approximate;
   to.steps = o.steps;
-  const LammpsDeck deck = translate_to_lammps(sc, to);
+  LammpsDeck deck;
+  if (resume.empty()) {
+    deck = translate_to_lammps(sc, to);
+  } else {  // the state a core run checkpointed: LAMMPS continues it
+    if (checkpoint_scene_text(resume) != sc.text)
+      throw SceneError(resume + ": the checkpoint was written by another scene text than " + sc.source +
+                       "; translate it with the scene it was written with");
+    System s = build_system(sc);
+    restore_checkpoint(resume, s);
+    deck = translate_state_to_lammps(sc, s, to);
+    fmt::print("state of {} at step {} (t = {:.6g})\n", resume, s.step, s.time);
+  }
   const std::string dir = o.dir + "/lammps";
   std::filesystem::create_directories(dir);
   std::ofstream(dir + "/" + LammpsDeck::kInput) << deck.input;
@@ -56,6 +68,9 @@ CLI::App* add_crosscheck_command(CLI::App& app, CrosscheckCommand& c) {
   a->add_option("--lmp", c.opt.lmp, "the LAMMPS executable")->capture_default_str();
   a->add_flag("--translate-only", c.translate_only,
               "only write the LAMMPS input (DIR/lammps/in.lammps, data.lammps, masses.txt) and print its notes");
+  a->add_option("--resume", c.resume,
+                 "with --translate-only: translate the state of this checkpoint (demcheck run --checkpoint) so that "
+                 "LAMMPS continues it");
   a->add_option("--bulk-min-grains", c.opt.bulk_min_grains, "bulk comparison from this many free grains")
       ->capture_default_str();
   return a;
@@ -66,7 +81,9 @@ int cmd_crosscheck(CrosscheckCommand& c) {
   CrosscheckReport rep;
   try {
     const Scene sc = load_scene_arg(c.scene);
-    if (c.translate_only) return translate_only(sc, c.opt);
+    if (!c.resume.empty() && !c.translate_only)
+      throw std::invalid_argument("--resume needs --translate-only (the side-by-side comparison starts from the scene)");
+    if (c.translate_only) return translate_only(sc, c.opt, c.resume);
     rep = crosscheck_lammps(sc, c.opt);
   } catch (const TranslateError& e) {
     fmt::print(stderr, "demcheck: crosscheck: the scene cannot be translated for LAMMPS: {}\n", e.what());

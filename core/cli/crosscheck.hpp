@@ -16,6 +16,7 @@ struct CrosscheckCommand {
   std::string scene;
   CrosscheckOptions opt;
   bool translate_only = false;  // write DIR/lammps/{in.lammps,data.lammps,masses.txt} and stop
+  std::string resume;           // with translate_only: translate this checkpoint's state instead
 };
 
 // Adds `demcheck crosscheck` and its options to `app`.

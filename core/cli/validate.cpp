@@ -16,6 +16,7 @@
 #include "core/scene/scene.hpp"
 #include "core/util/atomic_file.hpp"
 #include "core/util/provenance.hpp"
+#include "core/verify/diagnose.hpp"
 #include "core/verify/golden.hpp"
 
 namespace demcheck {
@@ -122,18 +123,26 @@ int cmd_validate(ValidateCommand& c) {
     xml += "</testcase>\n";
   }
   for (const std::string& w : r.warnings) fmt::print("warning: {}\n", w);
+  // What the failing rows point to (core/verify/diagnose.hpp).
+  const std::vector<std::string> symptoms = diagnose_validation(k);
+  for (const std::string& m : symptoms) fmt::print("symptom: {}\n", m);
   const bool pass = failures == 0;
   fmt::print("{}: {} of {} checks failed; wrote {}/validation.json\n", pass ? "PASS" : "FAIL", failures, k.rows.size(),
              c.output);
   write_file_atomically(c.output + "/validation.json",
                         nlohmann::json{{"regime", g.name}, {"size", c.size}, {"pass", pass}, {"checks", rows},
+                                       {"symptoms", symptoms},
                                        {"inputs", r.inputs}, {"provenance", provenance()}}
                                 .dump(2) +
                             "\n");
   if (!c.junit.empty())
     write_file_atomically(c.junit, fmt::format("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuite name=\"demcheck "
-                                               "validate {}\" tests=\"{}\" failures=\"{}\">\n{}</testsuite>\n",
-                                               g.name, k.rows.size(), failures, xml));
+                                               "validate {}\" tests=\"{}\" failures=\"{}\">\n{}{}</testsuite>\n",
+                                               g.name, k.rows.size(), failures, xml,
+                                               symptoms.empty() ? std::string()
+                                                                : "  <system-out>symptoms:\n" +
+                                                                      xml_escape(fmt::format("{}", fmt::join(symptoms, "\n"))) +
+                                                                      "</system-out>\n"));
   return pass ? 0 : 1;
 }
 

@@ -49,13 +49,16 @@ using lammps_text::split;
 SnapshotBox snapshot_box(const Lines& in, const lammps_text::BoxBounds& bounds) {
   const auto& b = bounds.b;
   const double xy = b[0][2], xz = b[1][2], yz = b[2][2];
-  if (xy != 0.0 || yz != 0.0) in.fail("tilt factors xy and yz must be 0 (only xz, the Lees-Edwards shift, maps to a Snapshot)");
+  if (yz != 0.0 || (xy != 0.0 && xz != 0.0))
+    in.fail("one tilt factor at most, xz (3D Lees-Edwards, gradient z) or xy (LAMMPS 2D, gradient y); yz and two "
+            "tilts do not map to a Lees-Edwards shift");
   const double xlo = b[0][0] - std::min({0.0, xy, xz, xy + xz}), xhi = b[0][1] - std::max({0.0, xy, xz, xy + xz});
   SnapshotBox box;
   for (int a = 0; a < 3; ++a) box.periodic[a] = bounds.periodic[a];
   box.lo = Vec3(xlo, b[1][0], b[2][0]);
   box.length = Vec3(xhi - xlo, b[1][1] - b[1][0], b[2][1] - b[2][0]);
-  box.le_offset = xz;
+  box.le_offset = xy != 0.0 ? xy : xz;
+  box.le_gradient = xy != 0.0 ? 1 : 2;
   box.le_velocity = 0.0;
   return box;
 }

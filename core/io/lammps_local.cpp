@@ -102,6 +102,33 @@ Box box_of(const SnapshotBox& s) {
   return b;
 }
 
+// Minimum-image a - b in the frame's box; kz: the Lees-Edwards image crossed. A LAMMPS 2D box's xy
+// tilt has its gradient along y, where Box shifts along z: y and z are exchanged around it.
+Vec3 min_image(const SnapshotBox& s, const Vec3& a, const Vec3& b, int& kz) {
+  if (s.le_gradient != 1) return box_of(s).separation(a, b, kz);
+  const auto sw = [](Vec3 v) {
+    std::swap(v.y(), v.z());
+    return v;
+  };
+  SnapshotBox t = s;
+  t.lo = sw(s.lo);
+  t.length = sw(s.length);
+  std::swap(t.periodic[1], t.periodic[2]);
+  return sw(box_of(t).separation(sw(a), sw(b), kz));
+}
+
+// A pair seen through a Lees-Edwards image: LAMMPS dumps the box of the end of the step (fix deform
+// has already moved the tilt on), while the ghosts that gave the forces and pair/local's distance
+// sat at the tilt of the step's start. The image's x shift is recovered from the distance column:
+// the x component of the branch that has length `dist`, nearest the one of the dumped tilt, when
+// it moves by less than a tenth of the contact (one step of tilt change is far less).
+void fit_image_shift(Vec3& branch, double dist, double sum) {
+  const double bx = branch.x(), need = dist * dist - (branch.squaredNorm() - bx * bx);
+  if (!(need >= 0)) return;
+  const double root = std::sqrt(need), nx = std::fabs(root - bx) <= std::fabs(-root - bx) ? root : -root;
+  if (std::fabs(nx - bx) <= 0.1 * sum) branch.x() = nx;
+}
+
 // Parses `count` rows into contacts of `frame`.
 void read_entries(Lines& in, const Layout& l, const LammpsLocalColumns& c, std::int64_t count, const Snapshot& frame,
                   std::vector<SnapshotContact>& out) {
@@ -113,7 +140,6 @@ void read_entries(Lines& in, const Layout& l, const LammpsLocalColumns& c, std::
     if (!index.emplace(frame.id[q], q).second)
       in.fail("the per-atom frame at TIMESTEP " + std::to_string(frame.step) + " repeats id " +
               std::to_string(frame.id[q]));
-  const Box box = box_of(frame.box);
   const std::string at_step = " in the per-atom frame at TIMESTEP " + std::to_string(frame.step);
   auto radius = [&](std::size_t q) { return q < frame.radius.size() ? frame.radius[q] : 0.0; };
   out.clear();
@@ -147,7 +173,9 @@ void read_entries(Lines& in, const Layout& l, const LammpsLocalColumns& c, std::
     } else if (wall) {
       in.fail("wall contact (id2 = " + std::to_string(ct.j) + ") needs branch columns");
     } else {
-      ct.branch = box.separation(frame.position[qi], frame.position[qj]);
+      int kz = 0;
+      ct.branch = min_image(frame.box, frame.position[qi], frame.position[qj], kz);
+      if (kz != 0 && l.distance >= 0) fit_image_shift(ct.branch, get(l.distance), radius(qi) + radius(qj));
     }
     const double len = ct.branch.norm();
     const double sum = radius(qi) + (wall ? 0.0 : radius(qj));

@@ -16,6 +16,9 @@ struct SnapshotBox {
   bool periodic[3] = {false, false, false};
   double le_offset = 0.0;          // Lees-Edwards: x shift of the image above z (0 when unused)
   double le_velocity = 0.0;        // Lees-Edwards: x velocity of the image above z (gdot * Lz)
+  // Axis of the Lees-Edwards gradient: 2 (z, the core's), or 1 (y) for a LAMMPS 2D box's xy tilt as
+  // read, before lammps_xy_to_xz maps it to the core's x-z plane.
+  int le_gradient = 2;
 };
 
 struct SnapshotContact {

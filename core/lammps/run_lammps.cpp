@@ -119,6 +119,7 @@ void lammps_xy_to_xz(Snapshot& s) {
   swap_yz(s.box.length);
   s.box.periodic[2] = s.box.periodic[1];
   s.box.periodic[1] = false;  // LAMMPS's z, periodic only because 2D needs it
+  s.box.le_gradient = 2;      // an xy tilt (gradient LAMMPS y) is the core's offset with gradient z
 }
 
 std::string lammps_version_from_log(const std::string& text) {
