@@ -115,6 +115,25 @@ void impact_rows(CrosscheckReport& rep, const ImpactMeasure& c, const ImpactMeas
     rep.rows.push_back(make_row(g, "tangential rebound |v_t after| / |v_t before|", rc, rl, std::fabs(rc - rl),
                                 te, t.basis_impact, t.counted, ht));
   }
+  // The force-time curve, step by step over the whole impact (both codes' curves from the same
+  // finite difference of grain 0's velocity); relative to the core's peak force. First order: the
+  // curves shift by up to a step of a force rising over ~t_c/2, hence 2 pi dt/t_c at least.
+  double peak = 0, peak_l = 0, worst = 0;
+  std::int64_t worst_step = -1;
+  for (const auto& [step, fl] : l.force_n) peak_l = std::max(peak_l, std::fabs(fl));
+  for (const auto& [step, fc] : c.force_n) {
+    peak = std::max(peak, std::fabs(fc));
+    const auto it = l.force_n.find(step);
+    if (it == l.force_n.end()) continue;
+    if (std::fabs(fc - it->second) > worst) worst = std::fabs(fc - it->second), worst_step = step;
+  }
+  if (peak > 0)
+    rep.rows.push_back(make_row(g, "force-time curve: max |F_n core - F_n LAMMPS| / peak F_n", peak, peak_l,
+                                worst / peak, t.same ? kSameImpact : std::max(te, 2.0 * kPi * t.dt_over_tc),
+                                t.basis_impact, t.counted,
+                                fmt::format("the normal force curves part (worst at step {}): stiffness (kn and its "
+                                            "units) or damping (gamman) differ",
+                                            worst_step)));
   for (std::size_t i = 0; i < c.v_after.size() && i < l.v_after.size(); ++i) {
     const double dv = (c.v_after[i] - l.v_after[i]).norm();
     rep.rows.push_back(make_row(g, fmt::format("rebound velocity of grain {} (|v|)", i), c.v_after[i].norm(),

@@ -13,6 +13,7 @@
 #include <functional>
 #include <limits>
 #include <ostream>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -78,6 +79,9 @@ struct ImpactMeasure {
   Vec3 n = Vec3::UnitX();
   std::vector<Vec3> v_after, w_after;   // per particle (index = core id)
   std::vector<Vec3> w_before;           // last frame before the contact
+  // The force-time curve: the normal force on grain 0 over each step, m0 (v0(k+1) - v0(k)) / dt . n
+  // (what velocity Verlet moved it with, gravity included), keyed by the step it starts from.
+  std::map<std::int64_t, double> force_n;
 };
 // `wall_normal`/`wall_point`/`wall_velocity`: used when the trajectory holds a single grain.
 ImpactMeasure measure_impact(const std::vector<Snapshot>& frames, const Vec3& wall_normal, const Vec3& wall_point,

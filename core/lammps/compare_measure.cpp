@@ -84,6 +84,11 @@ ImpactMeasure measure_impact(const std::vector<Snapshot>& frames, const Vec3& wn
   m.v_after = frames[k2].velocity;
   m.w_after = frames[k2].omega;
   m.w_before = frames[k1 - 1].omega;
+  for (std::size_t k = 0; k + 1 < frames.size(); ++k) {
+    const Snapshot &a = frames[k], &b = frames[k + 1];
+    if (a.mass.empty() || b.velocity.empty() || !(b.time > a.time)) continue;
+    m.force_n[a.step] = a.mass[0] * (b.velocity[0] - a.velocity[0]).dot(m.n) / (b.time - a.time);
+  }
   return m;
 }
 

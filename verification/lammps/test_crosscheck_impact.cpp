@@ -72,6 +72,9 @@ TEST(CrosscheckImpact, HeadOnSameAlgorithmAgreesToRoundOff) {
   EXPECT_LT(rel(find_row(r, "rebound velocity of grain 0")), 1e-13);
   EXPECT_LT(rel(find_row(r, "rebound velocity of grain 1")), 1e-13);
   EXPECT_LT(rel(find_row(r, "contact duration")), 1e-12);
+  // the force-time curve, step by step (measured 5.8e-13 of the peak force: a difference of
+  // velocities over dt, so the velocities' round-off times t_c / dt)
+  EXPECT_LT(find_row(r, "force-time curve").difference, 1e-11);
   // the json names the version
   EXPECT_NE(slurp(dir.file("crosscheck.json")).find("\"lammps_version\": \"29 Sep 2021 - Update 2\""), std::string::npos);
 }
@@ -239,6 +242,9 @@ TEST(CrosscheckWrongInput, StiffnessInWrongUnitsIsCaughtByTheContactDuration) {
   const std::string rest = t.hint.substr(at + lead.size());
   ASSERT_NE(rest.find(" times"), std::string::npos) << t.hint;
   EXPECT_NEAR(std::stod(rest), 4.0, 0.1) << t.hint;
+  // and the force-time curves part: a stiffer spring peaks higher and earlier
+  EXPECT_EQ(find_row(r, "force-time curve").verdict, "FAIL");
+  EXPECT_GT(find_row(r, "force-time curve").lammps, 1.5 * find_row(r, "force-time curve").core);
 }
 
 TEST(CrosscheckWrongInput, FrictionZeroIsCaughtByTheTangentialRebound) {
