@@ -51,6 +51,7 @@ struct RunFlags {
   double checkpoint_every = 0;  // time units
   bool no_progress = false;
   int threads = 1;
+  std::int64_t steps = 0;       // > 0: run this many steps instead of the scene's time
 };
 
 int cmd_run(const std::string& scene_path, const RunFlags& f) {
@@ -58,6 +59,10 @@ int cmd_run(const std::string& scene_path, const RunFlags& f) {
     fmt::print(stderr, "demcheck run: this build has no OpenMP; running on one thread\n");
   set_threads(f.threads);
   Scene sc = load(scene_path);
+  if (f.steps > 0) {  // the scene text (stored, checked by --resume) is unchanged
+    sc.steps = f.steps;
+    sc.duration = 0;
+  }
   RunOptions opt;
   opt.output_file = f.out;
   opt.progress = !f.no_progress;
@@ -99,6 +104,8 @@ int main(int argc, char** argv) {
   run->add_option("--checkpoint", run_flags.checkpoint, "checkpoint file (default: <output stem>.ckpt.h5)");
   run->add_option("--checkpoint-every", run_flags.checkpoint_every, "also write the checkpoint every this much time");
   run->add_option("--resume", run_flags.resume, "continue bit-identically from this checkpoint (same scene)");
+  run->add_option("--steps", run_flags.steps, "run this many steps in all instead of the scene's time (benchmarks)")
+      ->check(CLI::PositiveNumber);
   run->add_option("-j,--threads", run_flags.threads,
                   "threads of the force and integration loops (0: all processors); the output is bit-identical "
                   "for every count")

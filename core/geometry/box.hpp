@@ -29,10 +29,16 @@ struct Box {
   // Minimum-image separation a - b. `kz` receives the z image index crossed (b seen through image
   // kz: a - (b + kz*Lz e_z + kz*offset e_x)); the relative velocity of that image is
   // v_a - v_b - kz * le_velocity() e_x.
+  //
+  // Most pairs of a neighbour list are near in every axis: |d_a| <= L_a / 2 implies
+  // fl(d_a / L_a) <= 1/2 (rounding is monotonic and 1/2 is exact), so nearbyint gives +-0 and the
+  // correction changes nothing. The tests skip the division and libm's nearbyint (an out-of-line
+  // call on baseline x86-64) for those pairs; the result is the same bits (but for the sign of a
+  // zero component that only -0 - -0 would have flipped).
   Vec3 separation(const Vec3& a, const Vec3& b, int& kz) const {
     Vec3 d = a - b;
     kz = 0;
-    if (periodic[2]) {
+    if (periodic[2] && std::fabs(d.z()) > 0.5 * length.z()) {
       const double k = std::nearbyint(d.z() / length.z());
       if (k != 0.0 && std::isfinite(k)) {
         d.z() -= k * length.z();
@@ -40,8 +46,8 @@ struct Box {
         kz = static_cast<int>(k);
       }
     }
-    if (periodic[0]) d.x() -= std::nearbyint(d.x() / length.x()) * length.x();
-    if (periodic[1]) d.y() -= std::nearbyint(d.y() / length.y()) * length.y();
+    if (periodic[0] && std::fabs(d.x()) > 0.5 * length.x()) d.x() -= std::nearbyint(d.x() / length.x()) * length.x();
+    if (periodic[1] && std::fabs(d.y()) > 0.5 * length.y()) d.y() -= std::nearbyint(d.y() / length.y()) * length.y();
     return d;
   }
   Vec3 separation(const Vec3& a, const Vec3& b) const {
