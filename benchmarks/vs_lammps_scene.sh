@@ -14,6 +14,8 @@
 # particle-steps/s: core = N x steps / wall time of the step loop (demcheck run's own figure);
 # LAMMPS = atoms x steps / "Loop time". Environment: DEMCHECK_BUILD_DIR (default build/), LMP (lmp).
 set -euo pipefail
+# shellcheck source=benchmarks/vs_lammps_runs.sh
+source "$(dirname "${BASH_SOURCE[0]}")/vs_lammps_runs.sh"
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 BUILD="${DEMCHECK_BUILD_DIR:-$ROOT/build}"
 LMP="${LMP:-lmp}"
@@ -69,8 +71,7 @@ core_run() {  # prints particle-steps/s and neighbour builds
 }
 lammps_run() {
   (cd "$deck" && "$LMP" -in in.lammps -log log.lammps -screen none)
-  awk '/^Loop time of/ {t = $4; s = $9; a = $12} /^Neighbor list builds/ {b = $5}
-       END {if (t > 0) printf "%.6g %d\n", a * s / t, b}' "$deck/log.lammps"
+  lammps_loop_rate "$deck/log.lammps"
 }
 
 n="$(sed -n 's/^\([0-9]*\) atoms$/\1/p' "$deck/data.lammps")"
@@ -78,18 +79,4 @@ echo "case: $SCENE, $n particles, $STEPS steps after $SETTLE settling steps, $tr
 core_run >/dev/null
 lammps_run >/dev/null
 head -1 "$deck/log.lammps"
-: >"$tmp/core.rates"
-: >"$tmp/lmp.rates"
-for r in $(seq 1 "$RUNS"); do
-  read -r c cb < <(core_run)
-  read -r l lb < <(lammps_run)
-  echo "$c" >>"$tmp/core.rates"
-  echo "$l" >>"$tmp/lmp.rates"
-  printf 'run %d: core %.4g particle-steps/s (%s list builds), LAMMPS %.4g particle-steps/s (%s list builds), ratio %.3f\n' \
-         "$r" "$c" "$cb" "$l" "$lb" "$(awk -v a="$c" -v b="$l" 'BEGIN {print a / b}')"
-done
-median() { sort -g "$1" | awk '{v[NR] = $1} END {print (NR % 2) ? v[(NR + 1) / 2] : 0.5 * (v[NR / 2] + v[NR / 2 + 1])}'; }
-mc="$(median "$tmp/core.rates")"
-ml="$(median "$tmp/lmp.rates")"
-printf 'median: core %.4g, LAMMPS %.4g particle-steps/s; core/LAMMPS = %.3f (target >= 3)\n' "$mc" "$ml" \
-       "$(awk -v a="$mc" -v b="$ml" 'BEGIN {print a / b}')"
+alternate_runs
