@@ -78,9 +78,9 @@ const std::vector<MappingRow>& lammps_mapping_table() {
       {"particles.list[].fixed: true", "as a glued wall at rest", "", "always"},
       {"forces: gravity", "fix gravity magnitude(g) vector gx gy gz (free grains)", "", "always"},
       {"neighbor.skin", "neighbor skin bin; neigh_modify delay 0 every 1 check yes", "", "always"},
-      {"forces: viscous_drag, lubrication; time.scheme: overdamped", "—",
-       "no counterpart in the GRANULAR package of this version", "refused (forces.viscous_drag, forces.lubrication, "
-       "time.scheme)"},
+      {"forces: viscous_drag, fluid, lubrication; time.scheme: overdamped", "—",
+       "no counterpart in the GRANULAR package of this version", "refused (forces.viscous_drag, forces.fluid, "
+       "forces.lubrication, time.scheme)"},
       {"domain.compress", "—",
        "fix deform remaps positions (remap x) or boundary velocities (remap v), not both: a box compressed while it "
        "shears is not expressible", "refused while the compression runs; translate_state_to_lammps continues a state "
@@ -274,6 +274,9 @@ void check_expressible(const Scene& sc, const System& s) {
     throw TranslateError("forces.viscous_drag",
                          "Stokes drag and torque against the imposed affine flow: LAMMPS's fix viscous drags against rest "
                          "and has no torque against the flow's rotation");
+  if (sc.fluid)
+    throw TranslateError("forces.fluid", "buoyancy and the Camenen-type drag of a fluid at rest: fix viscous is a "
+                                         "linear drag, and this LAMMPS has no Reynolds-number-dependent one");
   if (sc.lubrication)
     throw TranslateError("forces.lubrication", "the Ness & Sun squeeze, shear and pump lubrication with its cut-offs has "
                                                "no pair style combinable with gran/*/history in this LAMMPS");

@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "core/forces/gravity.hpp"
+#include "core/forces/fluid_drag.hpp"
 #include "core/forces/viscous_drag.hpp"
 #include "core/integrate/overdamped.hpp"
 #include "core/model/damping.hpp"
@@ -320,6 +321,7 @@ System build_system(const Scene& sc, TimestepInfo* out) {
   if (sc.gravity) s.terms.push_back(std::make_unique<Gravity>(*sc.gravity));
   if (sc.fluid_viscosity > 0 && !overdamped) s.terms.push_back(std::make_unique<ViscousDrag>(sc.fluid_viscosity, sc.fluid_viscosity_from));
   if (sc.lubrication) s.terms.push_back(std::make_unique<Lubrication>(*sc.lubrication));
+  if (sc.fluid) s.terms.push_back(std::make_unique<FluidDrag>(*sc.fluid, sc.gravity ? *sc.gravity : Vec3::Zero()));
   s.scheme = sc.scheme == "consistent" ? ContactScheme::Consistent : ContactScheme::Lammps;
   s.neighbor_mode = sc.neighbor_mode == "brute_force" ? NeighborMode::BruteForce : NeighborMode::Verlet;
   s.list = VerletList(sc.skin > 0 ? sc.skin : 0.2 * d);
@@ -360,6 +362,15 @@ System build_system(const Scene& sc, TimestepInfo* out) {
           "(gamma_max = max(3 pi eta d / m, pi eta d^3 / I) = {:.4g} of the lightest grain, eta_f = {:.4g}). "
           "Lower dt below {:.4g}, or, for eta_f -> infinity, use overdamped dynamics.",
           sc.source, s.dt, s.dt * g, kStabilityLimit, g, sc.fluid_viscosity, kStabilityLimit / g));
+  }
+  if (sc.fluid) {  // explicit as well (core/forces/fluid_drag.hpp)
+    const double g = fluid_drag_rate_max(s, *sc.fluid, sc.gravity ? sc.gravity->norm() : 0.0);
+    if (s.dt * g > kStabilityLimit)
+      throw SceneError(fmt::format(
+          "{}: time: dt = {:.4g} is past the fluid drag's stability limit: dt * gamma_max = {:.3g} > {} (gamma_max = "
+          "(dF/du) / m = {:.4g} at ten times the terminal settling speed, rho_f = {:.4g}, eta_f = {:.4g}). Lower dt "
+          "below {:.4g}.",
+          sc.source, s.dt, s.dt * g, kStabilityLimit, g, sc.fluid->density, sc.fluid->viscosity, kStabilityLimit / g));
   }
   if (sc.lubrication) {
     const LubricationParams& lp = *sc.lubrication;

@@ -269,6 +269,15 @@ Scene load_scene_text(const std::string& text, const std::string& name) {
         sc.fluid_viscosity = vd.positive<double>("viscosity");
         sc.fluid_viscosity_from = vd.nonnegative_or<double>("from", 0.0);
       }
+      if (f.has("fluid")) {
+        if (sc.fluid) throw f.error("fluid", "fluid is given twice");
+        const MapReader fl = f.map("fluid");
+        FluidParams fp;
+        fp.density = fl.positive<double>("density");
+        fp.viscosity = fl.positive<double>("viscosity");
+        fl.finish();
+        sc.fluid = fp;
+      }
       if (f.has("lubrication")) {
         if (sc.lubrication) throw f.error("lubrication", "lubrication is given twice");
         const MapReader lu = f.map("lubrication");
@@ -296,6 +305,9 @@ Scene load_scene_text(const std::string& text, const std::string& name) {
     if (bottom != 1 || top != 1)
       throw dr->error("mean_shear_rate", "a mean shear rate needs one glued wall on each side (bottom and top)");
   }
+  if (sc.fluid && sc.fluid_viscosity > 0)
+    throw root.error("forces", "fluid (a fluid at rest: buoyancy and drag) and viscous_drag (Stokes drag against the "
+                               "imposed shear) are two models of the fluid: give one");
   if (sc.fluid_viscosity > 0 && !(sc.drive_shear_rate > 0 || sc.lees_edwards_rate != 0))
     throw root.error("forces", "viscous_drag acts against the imposed shear flow: it needs drive.mean_shear_rate "
                                "(glued walls) or domain.lees_edwards");
@@ -308,7 +320,7 @@ Scene load_scene_text(const std::string& text, const std::string& name) {
                               "forces: [{viscous_drag: {viscosity: eta_f}}] (and an imposed shear)");
     if (sc.fluid_viscosity_from > 0)
       throw t.error("scheme", "overdamped dynamics are the drag: viscous_drag.from cannot switch it off");
-    if (sc.gravity || sc.lubrication)
+    if (sc.gravity || sc.lubrication || sc.fluid)
       throw t.error("scheme", "overdamped dynamics are the eta_f -> infinity suspension: contacts and the drag only, "
                               "no gravity or lubrication");
   }

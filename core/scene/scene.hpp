@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "core/forces/fluid_drag.hpp"
 #include "core/forces/lubrication.hpp"
 #include "core/geometry/vec.hpp"
 #include "core/system/particles.hpp"
@@ -92,6 +93,8 @@ struct Scene {
   std::optional<Vec3> gravity;
   // forces: [{lubrication: {viscosity: eta_f, h_min: 1e-3, h_max: 5e-2}}]: pair lubrication (drums)
   std::optional<LubricationParams> lubrication;
+  // forces: [{fluid: {density: rho_f, viscosity: eta_f}}]: buoyancy and drag of a fluid at rest (gravity flows in air)
+  std::optional<FluidParams> fluid;
   double fluid_viscosity_from = 0.0;  // viscous_drag.from: the drag acts from this time on
   double fluid_viscosity = 0.0;      // forces: [{viscous_drag: {viscosity: eta_f}}]: Stokes drag against the imposed shear
   double drive_shear_rate = 0.0;     // drive.mean_shear_rate: > 0 moves the glued walls at -/+ gdot H/2

@@ -276,6 +276,7 @@ TEST(TranslateTable, FluidForcesOverdampedDynamicsAndCompressionAreRefusedByKey)
   EXPECT_EQ(refused_key(with("", "", "")), "(accepted)");
   EXPECT_EQ(refused_key(with("", "forces: [{viscous_drag: {viscosity: 0.1}}]\n", "")), "forces.viscous_drag");
   EXPECT_EQ(refused_key(with("", "forces: [{lubrication: {viscosity: 0.01}}]\n", "")), "forces.lubrication");
+  EXPECT_EQ(refused_key(with("", "forces: [{fluid: {density: 0.5, viscosity: 0.01}}]\n", "")), "forces.fluid");
   EXPECT_EQ(refused_key(with("", "forces: [{viscous_drag: {viscosity: 10}}]\n", ", scheme: overdamped")),
             "time.scheme");
   std::string what;
