@@ -15,9 +15,6 @@
 set -euo pipefail
 # shellcheck source=benchmarks/vs_lammps_runs.sh
 source "$(dirname "${BASH_SOURCE[0]}")/vs_lammps_runs.sh"
-ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-BUILD="${DEMCHECK_BUILD_DIR:-$ROOT/build}"
-LMP="${LMP:-lmp}"
 INPUT="$ROOT/benchmarks/lammps/shear3d_le.in"
 STEPS=10000
 RUNS=3
@@ -33,12 +30,7 @@ while [ $# -gt 0 ]; do
 done
 [[ "$STEPS" =~ ^[1-9][0-9]*$ && "$RUNS" =~ ^[1-9][0-9]*$ ]] || { echo "vs_lammps: --steps and --runs take positive integers" >&2; exit 2; }
 [[ "$SCHEME" == default || "$SCHEME" == lammps ]] || { echo "vs_lammps: --scheme is 'lammps' or absent" >&2; exit 2; }
-command -v "$LMP" >/dev/null || { echo "vs_lammps: $LMP not found (Debian package lammps)" >&2; exit 2; }
-if [ ! -x "$BUILD/demcheck" ]; then
-  cmake -S "$ROOT" -B "$BUILD" -DCMAKE_BUILD_TYPE=Release >/dev/null
-  cmake --build "$BUILD" --target demcheck -j "$(nproc 2>/dev/null || echo 2)" >/dev/null
-fi
-DEMCHECK="$BUILD/demcheck"
+need_codes vs_lammps
 
 tmp="$(mktemp -d)"
 trap 'rm -rf "$tmp"' EXIT

@@ -16,9 +16,6 @@
 set -euo pipefail
 # shellcheck source=benchmarks/vs_lammps_runs.sh
 source "$(dirname "${BASH_SOURCE[0]}")/vs_lammps_runs.sh"
-ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-BUILD="${DEMCHECK_BUILD_DIR:-$ROOT/build}"
-LMP="${LMP:-lmp}"
 SCENE="$ROOT/benchmarks/scenes/drum_3d_linear.yaml"
 STEPS=10000
 SETTLE=0
@@ -37,12 +34,7 @@ while [ $# -gt 0 ]; do
 done
 [[ "$STEPS" =~ ^[1-9][0-9]*$ && "$RUNS" =~ ^[1-9][0-9]*$ && "$SETTLE" =~ ^[0-9]+$ ]] ||
   { echo "vs_lammps_scene: --steps and --runs take positive integers, --settle a non-negative one" >&2; exit 2; }
-command -v "$LMP" >/dev/null || { echo "vs_lammps_scene: $LMP not found (Debian package lammps)" >&2; exit 2; }
-if [ ! -x "$BUILD/demcheck" ]; then
-  cmake -S "$ROOT" -B "$BUILD" -DCMAKE_BUILD_TYPE=Release >/dev/null
-  cmake --build "$BUILD" --target demcheck -j "$(nproc 2>/dev/null || echo 2)" >/dev/null
-fi
-DEMCHECK="$BUILD/demcheck"
+need_codes vs_lammps_scene
 tmp="$(mktemp -d)"
 trap 'rm -rf "$tmp"' EXIT
 
