@@ -38,6 +38,16 @@ std::string id_ranges(const std::vector<std::int64_t>& ids) {
   return out;
 }
 
+// The image offset folded into LAMMPS's allowed tilt range [-Lx/2, Lx/2] (the data file's tilt and
+// the start of the deck's tilt variable).
+double lammps_tilt(const Box& box) {
+  const double lx = box.length.x();
+  double tilt = std::fmod(box.le_offset, lx);
+  if (tilt > 0.5 * lx) tilt -= lx;
+  if (tilt < -0.5 * lx) tilt += lx;
+  return tilt;
+}
+
 std::string data_file(const Scene& sc, const System& s) {
   const Particles& p = s.particles;
   const int D = s.dimension;
@@ -48,11 +58,7 @@ std::string data_file(const Scene& sc, const System& s) {
   for (int a = 0; a < 3; ++a)
     t += fmt::format("{} {} {}lo {}hi\n", num(lo[a]), num(lo[a] + len[a]), "xyz"[a], "xyz"[a]);
   if (s.box.lees_edwards) {
-    // the state's image offset, folded into LAMMPS's allowed tilt range [-Lx/2, Lx/2]
-    const double lx = s.box.length.x();
-    double tilt = std::fmod(s.box.le_offset, lx);
-    if (tilt > 0.5 * lx) tilt -= lx;
-    if (tilt < -0.5 * lx) tilt += lx;
+    const double tilt = lammps_tilt(s.box);
     t += D == 2 ? fmt::format("{} 0 0 xy xz yz\n", num(tilt)) : fmt::format("0 {} 0 xy xz yz\n", num(tilt));
   }
   t += "\nAtoms # sphere\n\n";
@@ -222,14 +228,9 @@ LammpsDeck translate_state_to_lammps(const Scene& sc, const System& s, const Tra
   if (s.box.lees_edwards) {
     // tilt(step n) = gdot L (n + 1) dt: the ghosts that step n+1's forces see then carry the core's
     // offset gdot L t_{n+1}; erate would leave them one step behind (fix deform acts at end of step).
-    // A state taken mid-run starts from its own offset (the data file's tilt); LAMMPS counts steps from 0.
-    const double lx = s.box.length.x();
-    double tilt0 = std::fmod(s.box.le_offset, lx);
-    if (tilt0 > 0.5 * lx) tilt0 -= lx;
-    if (tilt0 < -0.5 * lx) tilt0 += lx;
-    line(tilt0 == 0 ? fmt::format("variable le_tilt equal {}*(step+1)*{}", num(deck.le_velocity), num(s.dt))
-                    : fmt::format("variable le_tilt equal {}+{}*(step+1)*{}", num(tilt0), num(deck.le_velocity),
-                                  num(s.dt)));
+    // fix deform's variable style gives the change of the tilt from its initial value: a state taken
+    // mid-run starts from its own offset through the data file's tilt, not through the variable.
+    line(fmt::format("variable le_tilt equal {}*(step+1)*{}", num(deck.le_velocity), num(s.dt)));
     line(fmt::format("variable le_rate equal {}", num(deck.le_velocity)));
     line(fmt::format("fix lees_edwards all deform 1 {} variable v_le_tilt v_le_rate remap v", D == 2 ? "xy" : "xz"));
   }
@@ -275,6 +276,12 @@ LammpsDeck translate_state_to_lammps(const Scene& sc, const System& s, const Tra
   if (s.step > 0) {
     deck.notes.push_back(fmt::format("started from the core's state at step {} (t = {}); LAMMPS counts steps and time from "
                                      "0.", s.step, num(s.time)));
+    if (q.gamman > 0 || q.gammat > 0 || q.gamman_wall > 0 || q.gammat_wall > 0) {
+      deck.exact = false;
+      deck.notes.push_back("approximate: LAMMPS's set-up force pass gives the dashpots the state's full-step velocities, "
+                           "where the core's next step uses the forces of its last step (half-step velocities): the "
+                           "first kick differs at first order in dt/t_c.");
+    }
     if (s.model.tangential == ContactModel::Tangential::History) {
       deck.exact = false;
       deck.notes.push_back("approximate: LAMMPS starts every contact's tangential history from 0, where the core's "
