@@ -74,30 +74,6 @@ int spawn(const std::vector<std::string>& args, const std::string& dir, const st
   return status;
 }
 
-// A 2D LAMMPS dump's xy tilt (the image above y, LAMMPS's gradient axis) moved into the xz slot,
-// which the dump readers take as the Lees-Edwards offset; the bounds are symmetric in xy and xz.
-std::string move_xy_tilt_to_xz(const std::string& path) {
-  std::istringstream in(slurp(path));
-  std::string out, line;
-  int pending = 0;
-  std::string xy;
-  while (std::getline(in, line)) {
-    if (line.rfind("ITEM: BOX BOUNDS xy xz yz", 0) == 0) pending = 3;
-    else if (pending > 0) {
-      std::istringstream w(line);
-      std::string lo, hi, tilt;
-      w >> lo >> hi >> tilt;
-      if (pending == 3) xy = tilt, line = lo + " " + hi + " 0";
-      else if (pending == 2) line = lo + " " + hi + " " + xy;
-      --pending;
-    }
-    out += line + "\n";
-  }
-  const std::string mapped = path + ".xz";
-  write_file(mapped, out);
-  return mapped;
-}
-
 void swap_yz(Vec3& v) { std::swap(v.y(), v.z()); }
 
 }  // namespace
@@ -169,13 +145,9 @@ LammpsRun run_lammps(const LammpsDeck& deck, const std::string& dir, const std::
 std::vector<Snapshot> read_lammps_output(const LammpsDeck& deck, const std::string& atoms_path,
                                          const std::string& contacts_path) {
   const bool le = deck.le_velocity != 0;
-  const bool tilt2d = deck.dimension == 2 && le;
-  std::string atoms = atoms_path, contacts = contacts_path;
-  if (tilt2d) {
-    atoms = move_xy_tilt_to_xz(atoms_path);
-    if (!contacts.empty()) contacts = move_xy_tilt_to_xz(contacts_path);
-  }
-  std::vector<Snapshot> frames = read_lammps_dump(atoms);
+  const std::string& contacts = contacts_path;
+  // A 2D box's xy tilt is read as the offset with its gradient along y; lammps_xy_to_xz makes it z.
+  std::vector<Snapshot> frames = read_lammps_dump(atoms_path);
   for (Snapshot& f : frames) {
     if (deck.dimension == 2) lammps_xy_to_xz(f);
     f.dimension = deck.dimension;
