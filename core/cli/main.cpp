@@ -35,8 +35,8 @@ Scene load(const std::string& path_or_embedded) {
 
 void print_result(const Scene& sc, const RunResult& r, const std::string& out, const std::string& scene_path,
                   const std::string& ckpt) {
-  fmt::print("{} steps of {} particles in {:.3f} s: {:.4g} particle-steps/s, {} neighbour-list builds\n", r.steps,
-             r.particles, r.wall_seconds, r.particle_steps_per_second, r.neighbor_builds);
+  fmt::print("{} steps of {} particles in {:.3f} s: {:.4g} particle-steps/s, {} neighbour-list builds ({} near-list refilters)\n",
+             r.steps, r.particles, r.wall_seconds, r.particle_steps_per_second, r.neighbor_builds, r.near_refreshes);
   if (r.interrupted) {
     fmt::print("interrupted at step {}: the last frame was written and the files closed.\n", r.steps);
     if (!ckpt.empty())

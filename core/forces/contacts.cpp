@@ -26,11 +26,16 @@ class ContactLoop final : public ContactForces {
     Deepest deepest;
     if (collect || !split_loop(sys.particles.size())) {
       Particles& p = sys.particles;
-      for (std::size_t k = 0; k < pairs.size(); ++k) {
-        Vec3 dummy = Vec3::Zero();
+      const std::size_t m = overlapping(sys, hist);
+      const Box& box = sys.box;
+      for (std::size_t t = 0; t < m; ++t) {
+        const std::size_t k = touch_[t];
         const std::size_t i = pairs[k].first, j = pairs[k].second;
+        int kz = 0;
+        const Vec3 d = box.separation(p.x[i], p.x[j], kz);
+        Vec3 dummy = Vec3::Zero();
         PairForce c;
-        if (!eval_pair(sys, i, j, hist ? hist[k] : dummy, c)) continue;
+        if (!eval_touching(sys, i, j, d, kz, hist ? hist[k] : dummy, c)) continue;
         deepest.offer(c.depth, k);
         p.f[i] += c.force;
         p.f[j] -= c.force;
@@ -112,6 +117,61 @@ class ContactLoop final : public ContactForces {
     }
   };
 
+  // The near pairs (VerletList::near: all that can touch) that overlap, in ascending order, into
+  // touch_[0, m); the histories of pairs that stopped touching are cleared. Most near pairs do not
+  // touch and which do is not predictable, so the test is a branch-free compaction. It is the
+  // arithmetic of eval_pair, so the same verdict: the separation is x_i - x_j unless an axis needs
+  // its periodic image (then Box::separation, whose shortcut gives those same bits otherwise), and
+  // a NaN distance counts as touching and fails later, as there.
+  std::size_t overlapping(const System& sys, Vec3* hist) {
+    const auto& pairs = sys.list.pairs();
+    const auto& near = sys.list.near();
+    const Box& box = sys.box;
+    const Vec3* x = sys.particles.x.data();
+    const double* rad = sys.particles.radius.data();
+    const double hx = box.periodic[0] ? 0.5 * box.length.x() : INFINITY;
+    const double hy = box.periodic[1] ? 0.5 * box.length.y() : INFINITY;
+    const double hz = box.periodic[2] ? 0.5 * box.length.z() : INFINITY;
+    prev_touch_.swap(touch_);
+    touch_.resize(near.size());
+    std::uint32_t* out = touch_.data();
+    std::size_t m = 0;
+    for (const std::uint32_t k : near) {
+      const std::size_t i = static_cast<std::size_t>(pairs[k].first), j = static_cast<std::size_t>(pairs[k].second);
+      double dx = x[i].x() - x[j].x(), dy = x[i].y() - x[j].y(), dz = x[i].z() - x[j].z();
+      if (std::fabs(dz) > hz || std::fabs(dx) > hx || std::fabs(dy) > hy) {
+        const Vec3 d = box.separation(x[i], x[j]);
+        dx = d.x();
+        dy = d.y();
+        dz = d.z();
+      }
+      const double rs = rad[i] + rad[j];
+      out[m] = k;
+      m += ((dx * dx + dy * dy) + dz * dz >= rs * rs) ? 0 : 1;
+    }
+    touch_.resize(m);
+    if (Tangential::kHasHistory) {
+      // Only a pair that touched last step can hold a history: clear those no longer touching
+      // (both lists ascending). After a rebuild (new pair indices, histories carried over), or a
+      // step that took another path, look at every listed pair instead.
+      if (touch_version_ == sys.list.version()) {
+        std::size_t t = 0;
+        for (const std::uint32_t k : prev_touch_) {
+          while (t < m && touch_[t] < k) ++t;
+          if (t == m || touch_[t] != k) hist[k].setZero();
+        }
+      } else {
+        std::size_t t = 0;
+        for (std::uint32_t k = 0; k < pairs.size(); ++k) {
+          while (t < m && touch_[t] < k) ++t;
+          if ((t == m || touch_[t] != k) && (hist[k].array() != 0.0).any()) hist[k].setZero();  // exact test
+        }
+      }
+    }
+    touch_version_ = sys.list.version();
+    return m;
+  }
+
   // The pair (i, j) with tangential history xi: false (and xi cleared) when the particles do not
   // touch or are both glued, else its contribution in `out`.
   bool eval_pair(const System& sys, std::size_t i, std::size_t j, Vec3& xi, PairForce& out) const {
@@ -119,11 +179,19 @@ class ContactLoop final : public ContactForces {
     int kz = 0;
     const Vec3 d = sys.box.separation(p.x[i], p.x[j], kz);
     const double rs = p.radius[i] + p.radius[j];
-    const double r2 = d.squaredNorm();
-    if (r2 >= rs * rs) {
+    if (d.squaredNorm() >= rs * rs) {
       if (Tangential::kHasHistory) xi.setZero();
       return false;
     }
+    return eval_touching(sys, i, j, d, kz, xi, out);
+  }
+
+  // The same for a pair known to overlap: d its separation i - j, kz the z image crossed.
+  bool eval_touching(const System& sys, std::size_t i, std::size_t j, const Vec3& d, int kz, Vec3& xi,
+                     PairForce& out) const {
+    const Particles& p = sys.particles;
+    const double rs = p.radius[i] + p.radius[j];
+    const double r2 = d.squaredNorm();
     const bool fi = p.is_free(i), fj = p.is_free(j);
     if (!fi && !fj) return false;  // two glued grains: internal to a rigid wall
     const double r = std::sqrt(r2);
@@ -156,8 +224,10 @@ class ContactLoop final : public ContactForces {
     const auto& pairs = sys.list.pairs();
     const std::size_t np = pairs.size(), n = sys.particles.size();
     if (incident_version_ != sys.list.version() || incident_start_.size() != n + 1) index_pairs(sys);
+    const auto& near = sys.list.near();
+    touch_version_ = ~std::uint64_t{0};  // eval_pair clears histories itself: touch_ is not kept here
     buf_.resize(np);
-    live_.resize(np);
+    live_.assign(np, 0);  // pairs outside near() cannot touch
 #ifdef _OPENMP
 #pragma omp parallel
 #endif
@@ -166,7 +236,8 @@ class ContactLoop final : public ContactForces {
 #ifdef _OPENMP
 #pragma omp for schedule(static) nowait
 #endif
-      for (std::size_t k = 0; k < np; ++k) {
+      for (std::size_t t = 0; t < near.size(); ++t) {
+        const std::size_t k = near[t];
         Vec3 dummy = Vec3::Zero();
         live_[k] = eval_pair(sys, pairs[k].first, pairs[k].second, hist ? hist[k] : dummy, buf_[k]);
         if (live_[k]) mine.offer(buf_[k].depth, k);
@@ -177,8 +248,7 @@ class ContactLoop final : public ContactForces {
       deepest.merge(mine);
     }
     Particles& p = sys.particles;
-    DEMCHECK_PARALLEL_FOR(n)
-    for (std::size_t i = 0; i < n; ++i) {
+    parallel_for(n, [&](std::size_t i) {
       for (std::uint32_t e = incident_start_[i]; e < incident_start_[i + 1]; ++e) {
         const std::uint32_t k = incident_[e] >> 1;
         if (!live_[k]) continue;
@@ -186,7 +256,7 @@ class ContactLoop final : public ContactForces {
         else p.f[i] += buf_[k].force;
         if (Tangential::kHasHistory) p.torque[i] -= p.radius[i] * buf_[k].nxf;
       }
-    }
+    });
   }
 
   // For each particle, its pairs in ascending order, as 2 k (first of the pair) or 2 k + 1
@@ -323,6 +393,8 @@ class ContactLoop final : public ContactForces {
   // Scratch of the threaded and wall passes (kept between steps to avoid reallocating).
   std::vector<PairForce> buf_, wall_buf_;
   std::vector<std::uint8_t> live_, wall_live_;
+  std::vector<std::uint32_t> touch_, prev_touch_;  // overlapping near pairs, this step and the last
+  std::uint64_t touch_version_ = ~std::uint64_t{0};  // list version touch_ indexes
   std::vector<std::uint32_t> incident_start_, incident_;
   std::uint64_t incident_version_ = ~std::uint64_t{0};
 };

@@ -97,14 +97,13 @@ void FluidDrag::apply(System& s) {
   }
   Particles& p = s.particles;
   const Rans1d* flow = started_ ? this->flow() : nullptr;
-  DEMCHECK_PARALLEL_FOR(p.size())
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    if (!p.is_free(i)) continue;
+  parallel_for(p.size(), [&](std::size_t i) {
+    if (!p.is_free(i)) return;
     const double d = 2.0 * p.radius[i];
     const double volume = M_PI * d * d * d / 6.0;
     const Vec3 u_f(flow ? flow->velocity_at(p.x[i].z()) : 0.0, 0.0, 0.0);
     p.f[i] += fluid_drag(u_f - p.v[i], d, fluid_) - fluid_.density * volume * g_;
-  }
+  });
 }
 
 void FluidDrag::describe(Snapshot& frame) const {

@@ -8,9 +8,9 @@ namespace demcheck {
 
 void Gravity::apply(System& sys) {
   Particles& p = sys.particles;
-  DEMCHECK_PARALLEL_FOR(p.size())
-  for (std::size_t i = 0; i < p.size(); ++i)
+  parallel_for(p.size(), [&](std::size_t i) {
     if (p.is_free(i)) p.f[i] += p.mass[i] * g_;
+  });
 }
 
 }  // namespace demcheck

@@ -27,14 +27,13 @@ void ViscousDrag::apply(System& s) {
   if (s.time < from_) return;
   Particles& p = s.particles;
   const double omega_f = 0.5 * imposed_shear_rate(s);
-  DEMCHECK_PARALLEL_FOR(p.size())
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    if (!p.is_free(i)) continue;
+  parallel_for(p.size(), [&](std::size_t i) {
+    if (!p.is_free(i)) return;
     const double d = 2.0 * p.radius[i];
     const Vec3 u(affine_flow_x(s, p.x[i].z()), 0.0, 0.0);
     p.f[i] -= 3.0 * M_PI * eta_ * d * (p.v[i] - u);
     p.torque[i] -= M_PI * eta_ * d * d * d * (p.omega[i] - Vec3(0.0, omega_f, 0.0));
-  }
+  });
 }
 
 double drag_rate_max(const System& s, double eta) {

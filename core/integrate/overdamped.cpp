@@ -14,13 +14,12 @@ void overdamped_velocities(System& s) {
   Particles& p = s.particles;
   const double eta = s.overdamped_viscosity;
   const Vec3 omega_f(0.0, 0.5 * imposed_shear_rate(s), 0.0);
-  DEMCHECK_PARALLEL_FOR(p.size())
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    if (!p.is_free(i)) continue;
+  parallel_for(p.size(), [&](std::size_t i) {
+    if (!p.is_free(i)) return;
     const double d = 2.0 * p.radius[i];
     p.v[i] = Vec3(affine_flow_x(s, p.x[i].z()), 0.0, 0.0) + p.f[i] / (3.0 * M_PI * eta * d);
     p.omega[i] = omega_f + p.torque[i] / (M_PI * eta * d * d * d);
-  }
+  });
 }
 
 double overdamped_rate_max(const System& s, double kn, double kt) {

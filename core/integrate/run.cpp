@@ -189,6 +189,7 @@ RunResult run_scene(const Scene& sc, const RunOptions& opt) {
   res.particle_steps_per_second =
       res.wall_seconds > 0 ? double(s.particles.size()) * double(res.steps - first_step) / res.wall_seconds : 0;
   res.neighbor_builds = s.list.builds();
+  res.near_refreshes = s.list.near_refreshes();
   if (h5) {
     h5->close();
     if (sc.xdmf) {

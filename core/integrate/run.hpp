@@ -38,6 +38,7 @@ struct RunResult {
   double wall_seconds = 0;
   double particle_steps_per_second = 0;
   long neighbor_builds = 0;
+  long near_refreshes = 0;  // refilters of the near list (VerletList::near), this run
   bool interrupted = false;     // SIGINT/SIGTERM: the current frame was finished and files closed
   TimestepInfo timestep;
   std::size_t particles = 0;

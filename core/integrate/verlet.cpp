@@ -13,23 +13,31 @@ void VelocityVerlet::refresh_neighbors(bool force) {
   System& s = sys_;
   Particles& p = s.particles;
   const bool brute = s.neighbor_mode == NeighborMode::BruteForce;
-  const bool due = force || s.list.needs_rebuild(s.box, p.x);
-  if (!due && !brute) return;
+  // A compression remaps the box besides its Lees-Edwards images: measure in the lab frame while
+  // it runs, and rebuild at its end, so that the sheared frame's reference is never a compressed
+  // state (decided from the clock, so a resumed run decides the same).
+  const bool compressing = s.compress.active() && s.time < s.compress.duration;
+  const bool compressed = s.compress.active() && !compressing && s.time - s.dt < s.compress.duration;
+  const bool due = force || compressed || s.list.needs_rebuild(s.box, p.x, p.radius, !compressing);
+  const bool hist = s.model.tangential == ContactModel::Tangential::History;
+  if (!due && !brute) {
+    s.list.refresh_near(s.box, p.x, p.radius, hist ? &s.pair_history : nullptr);
+    return;
+  }
   // Particles are wrapped only when the Verlet criterion says so, in both modes, so that the
   // brute-force reference sees bit-identical positions.
   if (due)
     for (std::size_t i = 0; i < p.size(); ++i) s.box.wrap(p.x[i], p.v[i]);
-  const bool hist = s.model.tangential == ContactModel::Tangential::History;
   s.list.build(s.box, p.x, p.radius, s.dimension, hist ? &s.pair_history : nullptr, brute, !due);
+  s.list.refresh_near(s.box, p.x, p.radius, hist ? &s.pair_history : nullptr);
 }
 
 void VelocityVerlet::compute_forces(std::vector<SnapshotContact>* collect) {
   Particles& p = sys_.particles;
-  DEMCHECK_PARALLEL_FOR(p.size())
-  for (std::size_t i = 0; i < p.size(); ++i) {
+  parallel_for(p.size(), [&](std::size_t i) {
     p.f[i].setZero();
     p.torque[i].setZero();
-  }
+  });
   contacts_->compute(sys_, collect);
   for (auto& term : sys_.terms) term->apply(sys_);
 }
@@ -61,16 +69,24 @@ void VelocityVerlet::step(std::vector<SnapshotContact>* collect) {
   const std::size_t n = p.size();
   kick_walls(s, h);
   apply_shear_drive(s);
-  DEMCHECK_PARALLEL_FOR(n)
-  for (std::size_t i = 0; i < n; ++i) {
-    if (p.is_free(i)) {
-      p.v[i] += h * p.inv_mass[i] * p.f[i];
-      p.omega[i] += h * p.inv_inertia[i] * p.torque[i];
-    } else {
-      p.v[i] = s.groups[p.group[i]].velocity;
-      p.omega[i].setZero();
-    }
-    p.x[i] += dt * p.v[i];
+  {
+    // Raw pointers: the loops are short, and the vectors' fields otherwise stay in memory.
+    Vec3 *x = p.x.data(), *v = p.v.data(), *w = p.omega.data();
+    const Vec3 *f = p.f.data(), *tq = p.torque.data();
+    const double *im = p.inv_mass.data(), *ii = p.inv_inertia.data();
+    const std::int32_t* group = p.group.data();
+    // By value: Eigen's packet stores may alias anything, so captured references would be
+    // reloaded from the closure after every store.
+    parallel_for(n, [=, &s](std::size_t i) {
+      if (group[i] < 0) {
+        v[i] += h * im[i] * f[i];
+        w[i] += h * ii[i] * tq[i];
+      } else {
+        v[i] = s.groups[group[i]].velocity;
+        w[i].setZero();
+      }
+      x[i] += dt * v[i];
+    });
   }
   advance_boundaries(dt);
 
@@ -79,11 +95,10 @@ void VelocityVerlet::step(std::vector<SnapshotContact>* collect) {
   refresh_neighbors(false);
   if (s.scheme == ContactScheme::Consistent) {
     // v(n+1) ~ v(n+1/2) + dt/2 (2 F(n) - F(n-1)) / m: the forces of the previous step are still in f.
-    DEMCHECK_PARALLEL_FOR(n)
-    for (std::size_t i = 0; i < n; ++i) {
+    parallel_for(n, [&](std::size_t i) {
       s.v_force[i] = p.v[i] + h * p.inv_mass[i] * (2.0 * p.f[i] - s.f_prev[i]);
       s.omega_force[i] = p.omega[i] + h * p.inv_inertia[i] * (2.0 * p.torque[i] - s.t_prev[i]);
-    }
+    });
     // F(n) becomes F(n-1); compute_forces zeroes f and torque before filling them, so a swap
     // replaces two copies.
     s.f_prev.swap(p.f);
@@ -91,11 +106,16 @@ void VelocityVerlet::step(std::vector<SnapshotContact>* collect) {
   }
   compute_forces(collect);
 
-  DEMCHECK_PARALLEL_FOR(n)
-  for (std::size_t i = 0; i < n; ++i) {
-    if (!p.is_free(i)) continue;
-    p.v[i] += h * p.inv_mass[i] * p.f[i];
-    p.omega[i] += h * p.inv_inertia[i] * p.torque[i];
+  {
+    Vec3 *v = p.v.data(), *w = p.omega.data();
+    const Vec3 *f = p.f.data(), *tq = p.torque.data();
+    const double *im = p.inv_mass.data(), *ii = p.inv_inertia.data();
+    const std::int32_t* group = p.group.data();
+    parallel_for(n, [=](std::size_t i) {
+      if (group[i] >= 0) return;
+      v[i] += h * im[i] * f[i];
+      w[i] += h * ii[i] * tq[i];
+    });
   }
   finish_step(h);
 }
@@ -109,14 +129,13 @@ void VelocityVerlet::step_overdamped(std::vector<SnapshotContact>* collect) {
   const std::size_t n = p.size();
   kick_walls(s, h);
   apply_shear_drive(s);
-  DEMCHECK_PARALLEL_FOR(n)
-  for (std::size_t i = 0; i < n; ++i) {
+  parallel_for(n, [&](std::size_t i) {
     if (!p.is_free(i)) {
       p.v[i] = s.groups[p.group[i]].velocity;
       p.omega[i].setZero();
     }
     p.x[i] += dt * p.v[i];
-  }
+  });
   advance_boundaries(dt);
   refresh_neighbors(false);
   compute_forces(collect);
@@ -132,8 +151,7 @@ void VelocityVerlet::advance_boundaries(double dt) {
     const Vec3 l1 = s.compress.length_at(s.time + dt);
     const Vec3 f = l1.cwiseQuotient(s.box.length);
     Particles& p = s.particles;
-    DEMCHECK_PARALLEL_FOR(p.size())
-    for (std::size_t i = 0; i < p.size(); ++i) p.x[i] = s.box.lo + (p.x[i] - s.box.lo).cwiseProduct(f);
+    parallel_for(p.size(), [&](std::size_t i) { p.x[i] = s.box.lo + (p.x[i] - s.box.lo).cwiseProduct(f); });
     s.box.le_offset *= f.x();
     s.box.length = l1;
   }

@@ -3,13 +3,15 @@
 
 #include <cstdio>
 
+#include <fmt/format.h>
+
 #include "core/io/hdf5_handle.hpp"
 #include "core/io/io_error.hpp"
 
 namespace demcheck {
 namespace {
 
-constexpr int kVersion = 1;
+constexpr int kVersion = 2;  // 2: the near list's schedule (x_at_near, scalars 8 and 9)
 
 std::vector<double> flat(const std::vector<Vec3>& v) {
   std::vector<double> out;
@@ -49,7 +51,8 @@ void write_checkpoint(const std::string& path, const std::string& scene_text, co
     h5::write_attribute(r, "demcheck_checkpoint_version", kVersion);
     h5::write_string_dataset(r, "scene", scene_text);
     const std::vector<double> scalars = {s.time, double(s.step), s.time0, double(s.step0), s.dt, s.box.le_offset,
-                                         s.list.accumulated_offset(), double(s.list.builds())};
+                                         s.list.accumulated_offset(), double(s.list.builds()),
+                                         s.list.near_reference_offset(), double(s.list.near_refreshes())};
     put(r, "scalars", scalars);
     const Particles& p = s.particles;
     put(r, "x", p.x);
@@ -73,6 +76,7 @@ void write_checkpoint(const std::string& path, const std::string& scene_text, co
     for (const Pair& q : s.list.pairs()) pairs.insert(pairs.end(), {double(q.first), double(q.second)});
     put(r, "pairs", pairs, 2);
     put(r, "x_at_build", s.list.reference_positions());
+    put(r, "x_at_near", s.list.near_reference_positions());
     put(r, "pair_history", s.pair_history);
     std::vector<Vec3> wh;
     for (const auto& w : s.wall_history) wh.insert(wh.end(), w.begin(), w.end());
@@ -94,9 +98,12 @@ void restore_checkpoint(const std::string& path, System& s) {
   h5::File file = h5::open_file(path);
   const hid_t r = file.id();
   const std::vector<int> version = h5::read_int_attribute(r, "demcheck_checkpoint_version");
-  if (version.empty() || version[0] != kVersion) throw IoError(path + ": checkpoint version not understood");
+  // Version 1 had no near list (the list is then checked in full until its next refilter).
+  if (version.empty() || (version[0] != kVersion && version[0] != 1))
+    throw IoError(path + ": checkpoint version not understood");
+  const std::size_t n_scalars = version[0] == 1 ? 8 : 10;
   const std::vector<double> sc = h5::read_array(r, "scalars");
-  if (sc.size() != 8) throw IoError(path + ":/scalars: expected 8 values");
+  if (sc.size() != n_scalars) throw IoError(fmt::format("{}:/scalars: expected {} values", path, n_scalars));
   s.time = sc[0];
   s.step = long(sc[1]);
   s.time0 = sc[2];
@@ -156,7 +163,14 @@ void restore_checkpoint(const std::string& path, System& s) {
       }
     }
   }
-  s.list.restore(std::move(pairs), std::move(x_at_build), sc[6], long(sc[7]));
+  std::vector<Vec3> x_at_near;
+  if (n_scalars == 10) {
+    const std::vector<double> xn = h5::read_array(r, "x_at_near");
+    if (!xn.empty() && xn.size() != 3 * n) throw IoError(path + ":/x_at_near: size does not match the system");
+    for (std::size_t k = 0; 3 * k < xn.size(); ++k) x_at_near.emplace_back(xn[3 * k], xn[3 * k + 1], xn[3 * k + 2]);
+  }
+  s.list.restore(std::move(pairs), std::move(x_at_build), sc[6], long(sc[7]), std::move(x_at_near),
+                 n_scalars == 10 ? sc[8] : 0.0, n_scalars == 10 ? long(sc[9]) : 0);
   s.v_force = p.v;  // recomputed by every step before use
   s.omega_force = p.omega;
 }

@@ -69,20 +69,98 @@ void VerletList::build(const Box& box, const std::vector<Vec3>& x, const std::ve
   ++builds_;
 }
 
-bool VerletList::needs_rebuild(const Box& /*box*/, const std::vector<Vec3>& x) const {
-  if (x.size() != x_at_build_.size()) return true;
-  // The largest displacement: max is exact, so the split loop gives the serial answer.
-  double max2 = 0;
+namespace {
+// The largest displacement since `ref` (and the largest radius): in the sheared frame when s != 0,
+// u_i = x_i - ref_i - s (ref_i.z - zc) e_x. NaN or infinite positions give infinity. max is
+// exact, so the split loop gives the serial answer.
+void largest_displacement(const std::vector<Vec3>& x, const std::vector<Vec3>& ref, const std::vector<double>& radius,
+                          double s, double zc, double& umax, double& rmax) {
+  double max2 = 0, rm = 0;
   bool broken = false;  // max(a, NaN) would keep a and skip a broken particle
 #ifdef _OPENMP
-#pragma omp parallel for schedule(static) reduction(max : max2) reduction(|| : broken) if (split_loop(x.size()))
+#pragma omp parallel for schedule(static) reduction(max : max2, rm) reduction(|| : broken) if (split_loop(x.size()))
 #endif
   for (std::size_t i = 0; i < x.size(); ++i) {
-    const double d2 = (x[i] - x_at_build_[i]).squaredNorm();
+    Vec3 u = x[i] - ref[i];
+    u.x() -= s * (ref[i].z() - zc);
+    const double d2 = u.squaredNorm();
     if (!std::isfinite(d2)) broken = true;
     else max2 = std::max(max2, d2);
+    rm = std::max(rm, radius[i]);
   }
-  return broken || 2.0 * std::sqrt(max2) + std::fabs(le_shift_) > skin_;
+  umax = broken ? INFINITY : std::sqrt(max2);
+  rmax = rm;
+}
+}  // namespace
+
+// In a Lees-Edwards box (with `affine`: nothing else deformed the box since the reference) the
+// displacements are measured in the sheared frame: u_i = x_i - x_i0 - s (z_i0 - z_c) e_x, s the
+// strain since (the offset travelled over L_z). A pair's separation then changes by
+// u_i - u_j + s Z0 e_x, Z0 the z separation of its image at the reference, and a pair that touches
+// now has |Z0| < 2 R_max + 2 u_max. So it has closed in by at most
+//   2 u_max + |s| (2 R_max + 2 u_max)
+// which replaces 2 max|x_i - x_i0| + |offset travelled| of the lab frame: the affine flow moves
+// neighbours together, and only its gradient across one pair counts, not across the box.
+//
+// Two levels: while the near list's criterion holds (closing since its refilter <= near_skin), the
+// list holds too, because each refilter checked the list with the margin the next near period
+// can use up: closing since the build <= C1 + |s1| near_skin + near_skin, C1 the closing bound
+// from the build to the refilter and s1 its strain (the Z0 bound of the first stretch grows by the
+// second's 2 u <= near_skin). So a step measures one displacement, and the list's only at a refilter.
+bool VerletList::needs_rebuild(const Box& box, const std::vector<Vec3>& x, const std::vector<double>& radius,
+                               bool affine) const {
+  near_due_ = true;
+  if (x.size() != x_at_build_.size() || radius.size() != x.size()) return true;
+  const bool sheared = affine && box.lees_edwards && box.length.z() > 0;
+  const double zc = box.lo.z() + 0.5 * box.length.z();
+  const auto closing = [&](double shift, double u, double rmax) {
+    const double s = sheared ? shift / box.length.z() : 0.0;
+    return sheared ? 2.0 * u + std::fabs(s) * (2.0 * rmax + 2.0 * u) : 2.0 * u + std::fabs(shift);
+  };
+  double u = 0, rmax = 0;
+  if (x_at_near_.size() == x.size() && near_builds_ == builds_) {
+    const double shift = le_shift_ - le_shift_at_near_;
+    largest_displacement(x, x_at_near_, radius, sheared ? shift / box.length.z() : 0.0, zc, u, rmax);
+    if (closing(shift, u, rmax) <= near_skin_) {
+      near_due_ = false;
+      return false;
+    }
+  }
+  largest_displacement(x, x_at_build_, radius, sheared ? le_shift_ / box.length.z() : 0.0, zc, u, rmax);
+  const double s1 = sheared ? le_shift_ / box.length.z() : 0.0;
+  return !(closing(le_shift_, u, rmax) + near_skin_ * (1.0 + std::fabs(s1)) <= skin_);
+}
+
+void VerletList::refresh_near(const Box& box, const std::vector<Vec3>& x, const std::vector<double>& radius,
+                              std::vector<Vec3>* history) {
+  // Two things: the schedule (the reference the criterion measures from, moved when it is due or
+  // the list was built: the same steps in the brute-force mode, whose list changes every step)
+  // and the content (refiltered then, and whenever the list changed).
+  const bool due = near_due_ || near_builds_ != builds_ || x_at_near_.size() != x.size();
+  const bool changed = near_version_ != version_;
+  if (!due && !changed) return;
+  const bool had = !changed;  // near_ indexes this list: histories of pairs that leave it to clear
+  std::vector<std::uint32_t> fresh;
+  fresh.reserve(near_.size() + 16);
+  std::size_t old = 0;
+  for (std::size_t k = 0; k < pairs_.size(); ++k) {
+    const std::size_t i = static_cast<std::size_t>(pairs_[k].first), j = static_cast<std::size_t>(pairs_[k].second);
+    const double reach = radius[i] + radius[j] + near_skin_;
+    // A NaN distance stays in, as the contact loop treats it as touching.
+    const bool in = !(box.separation(x[i], x[j]).squaredNorm() >= reach * reach);
+    if (in) fresh.push_back(static_cast<std::uint32_t>(k));
+    if (!had || !history) continue;
+    while (old < near_.size() && near_[old] < k) ++old;
+    if (!in && old < near_.size() && near_[old] == k && k < history->size()) (*history)[k].setZero();
+  }
+  near_.swap(fresh);
+  near_version_ = version_;
+  near_due_ = false;
+  if (!due) return;
+  x_at_near_ = x;
+  le_shift_at_near_ = le_shift_;
+  near_builds_ = builds_;
+  ++near_refreshes_;
 }
 
 std::vector<Pair> brute_force_contacts(const Box& box, const std::vector<Vec3>& x,

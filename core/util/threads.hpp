@@ -25,10 +25,25 @@ inline bool split_loop(std::size_t n) { return n >= kParallelMinimum && threads(
 
 }  // namespace demcheck
 
-// `DEMCHECK_PARALLEL_FOR(n)` before a for loop over n independent elements.
+namespace demcheck {
+
+// body(i) for i in [0, n): split over the threads when split_loop(n), else a plain loop the
+// compiler sees whole (an OpenMP region whose `if` is false still calls the outlined body through
+// the runtime, which costs the inlining and vectorisation of a short per-particle loop). The body
+// must touch only element i's data.
+template <class Body>
+inline void parallel_for(std::size_t n, const Body& body) {
 #ifdef _OPENMP
-#define DEMCHECK_PRAGMA(x) _Pragma(#x)
-#define DEMCHECK_PARALLEL_FOR(n) DEMCHECK_PRAGMA(omp parallel for schedule(static) if (::demcheck::split_loop(n)))
-#else
-#define DEMCHECK_PARALLEL_FOR(n)
+  if (split_loop(n)) {
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) body(i);
+    return;
+  }
 #endif
+  // A local copy the compiler can keep in registers: Eigen's packet stores may alias anything,
+  // so the fields of a body seen through a reference would be reloaded after every store.
+  Body local = body;
+  for (std::size_t i = 0; i < n; ++i) local(i);
+}
+
+}  // namespace demcheck
