@@ -107,8 +107,9 @@ int main(int argc, char** argv) {
   run->add_option("--steps", run_flags.steps, "run this many steps in all instead of the scene's time (benchmarks)")
       ->check(CLI::PositiveNumber);
   run->add_option("-j,--threads", run_flags.threads,
-                  "threads of the force and integration loops (0: all processors); the output is bit-identical "
-                  "for every count")
+                  fmt::format("threads of the force and integration loops (0: all processors); loops over fewer than {} "
+                              "particles or pairs stay on one thread, where a fork/join costs more than it saves; the "
+                              "output is bit-identical for every count", kParallelMinimum))
       ->check(CLI::NonNegativeNumber);
 
   std::string check_path;

@@ -133,7 +133,8 @@ class ContactLoop final : public ContactForces {
     const double hy = box.periodic[1] ? 0.5 * box.length.y() : INFINITY;
     const double hz = box.periodic[2] ? 0.5 * box.length.z() : INFINITY;
     prev_touch_.swap(touch_);
-    touch_.resize(near.size());
+    std::swap(prev_touched_, touched_);
+    if (touch_.size() < near.size()) touch_.resize(near.size());  // grown only: no zero fill each step
     std::uint32_t* out = touch_.data();
     std::size_t m = 0;
     for (const std::uint32_t k : near) {
@@ -149,14 +150,15 @@ class ContactLoop final : public ContactForces {
       out[m] = k;
       m += ((dx * dx + dy * dy) + dz * dz >= rs * rs) ? 0 : 1;
     }
-    touch_.resize(m);
+    touched_ = m;
     if (Tangential::kHasHistory) {
       // Only a pair that touched last step can hold a history: clear those no longer touching
       // (both lists ascending). After a rebuild (new pair indices, histories carried over), or a
       // step that took another path, look at every listed pair instead.
       if (touch_version_ == sys.list.version()) {
         std::size_t t = 0;
-        for (const std::uint32_t k : prev_touch_) {
+        for (std::size_t q = 0; q < prev_touched_; ++q) {
+          const std::uint32_t k = prev_touch_[q];
           while (t < m && touch_[t] < k) ++t;
           if (t == m || touch_[t] != k) hist[k].setZero();
         }
@@ -217,66 +219,81 @@ class ContactLoop final : public ContactForces {
     return true;
   }
 
-  // The threaded pair pass: evaluate into buf_ (one slot per pair, in parallel; each history is
-  // its pair's own), then gather per particle over its pairs in ascending order (in parallel; each
-  // particle writes only itself).
+  // The threaded pair pass, one parallel region: evaluate the near pairs into buf_ (one slot per
+  // near pair; each history is its pair's own), then gather per particle over its near pairs in
+  // ascending order (each particle writes only itself): the serial path's sums, term by term.
   void compute_split(System& sys, Vec3* hist, Deepest& deepest) {
     const auto& pairs = sys.list.pairs();
-    const std::size_t np = pairs.size(), n = sys.particles.size();
-    if (incident_version_ != sys.list.version() || incident_start_.size() != n + 1) index_pairs(sys);
     const auto& near = sys.list.near();
-    touch_version_ = ~std::uint64_t{0};  // eval_pair clears histories itself: touch_ is not kept here
-    buf_.resize(np);
-    live_.assign(np, 0);  // pairs outside near() cannot touch
+    const std::size_t nn = near.size(), n = sys.particles.size();
+    if (incident_version_ != sys.list.near_version() || incident_start_.size() != n + 1) index_near(sys);
+    touch_version_ = ~std::uint64_t{0};  // the serial path's record of last step's contacts is not kept here
+    if (Tangential::kHasHistory && clean_version_ != sys.list.version()) {
+      // After a rebuild, a history carried over to a pair outside near() (apart) is cleared, as
+      // the serial path does; near pairs are cleared by eval_pair when apart.
+      std::size_t t = 0;
+      for (std::size_t k = 0; k < pairs.size(); ++k) {
+        while (t < nn && near[t] < k) ++t;
+        if ((t == nn || near[t] != k) && (hist[k].array() != 0.0).any()) hist[k].setZero();  // exact test
+      }
+      clean_version_ = sys.list.version();
+    }
+    buf_.resize(nn);
+    live_.resize(nn);
+    Particles& p = sys.particles;
 #ifdef _OPENMP
 #pragma omp parallel
 #endif
     {
       Deepest mine;
 #ifdef _OPENMP
-#pragma omp for schedule(static) nowait
+#pragma omp for schedule(static)
 #endif
-      for (std::size_t t = 0; t < near.size(); ++t) {
+      for (std::size_t t = 0; t < nn; ++t) {
         const std::size_t k = near[t];
         Vec3 dummy = Vec3::Zero();
-        live_[k] = eval_pair(sys, pairs[k].first, pairs[k].second, hist ? hist[k] : dummy, buf_[k]);
-        if (live_[k]) mine.offer(buf_[k].depth, k);
+        live_[t] = eval_pair(sys, pairs[k].first, pairs[k].second, hist ? hist[k] : dummy, buf_[t]);
+        if (live_[t]) mine.offer(buf_[t].depth, k);
       }
+      // (the loop's implicit barrier: the gather reads every slot)
 #ifdef _OPENMP
 #pragma omp critical(demcheck_deepest)
 #endif
       deepest.merge(mine);
-    }
-    Particles& p = sys.particles;
-    parallel_for(n, [&](std::size_t i) {
-      for (std::uint32_t e = incident_start_[i]; e < incident_start_[i + 1]; ++e) {
-        const std::uint32_t k = incident_[e] >> 1;
-        if (!live_[k]) continue;
-        if (incident_[e] & 1u) p.f[i] -= buf_[k].force;
-        else p.f[i] += buf_[k].force;
-        if (Tangential::kHasHistory) p.torque[i] -= p.radius[i] * buf_[k].nxf;
+#ifdef _OPENMP
+#pragma omp for schedule(static)
+#endif
+      for (std::size_t i = 0; i < n; ++i) {
+        for (std::uint32_t e = incident_start_[i]; e < incident_start_[i + 1]; ++e) {
+          const std::uint32_t t = incident_[e] >> 1;
+          if (!live_[t]) continue;
+          if (incident_[e] & 1u) p.f[i] -= buf_[t].force;
+          else p.f[i] += buf_[t].force;
+          if (Tangential::kHasHistory) p.torque[i] -= p.radius[i] * buf_[t].nxf;
+        }
       }
-    });
+    }
   }
 
-  // For each particle, its pairs in ascending order, as 2 k (first of the pair) or 2 k + 1
-  // (second); rebuilt when the list changes.
-  void index_pairs(const System& sys) {
+  // For each particle, its near pairs in ascending order, as 2 t (first of the pair) or 2 t + 1
+  // (second), t the slot in near(); rebuilt when near() changes.
+  void index_near(const System& sys) {
     const auto& pairs = sys.list.pairs();
+    const auto& near = sys.list.near();
     const std::size_t n = sys.particles.size();
     incident_start_.assign(n + 1, 0);
-    for (const Pair& q : pairs) {
-      ++incident_start_[q.first + 1];
-      ++incident_start_[q.second + 1];
+    for (const std::uint32_t k : near) {
+      ++incident_start_[pairs[k].first + 1];
+      ++incident_start_[pairs[k].second + 1];
     }
     for (std::size_t i = 0; i < n; ++i) incident_start_[i + 1] += incident_start_[i];
-    incident_.resize(2 * pairs.size());
+    incident_.resize(2 * near.size());
     std::vector<std::uint32_t> fill(incident_start_.begin(), incident_start_.end() - 1);
-    for (std::size_t k = 0; k < pairs.size(); ++k) {
-      incident_[fill[pairs[k].first]++] = static_cast<std::uint32_t>(2 * k);
-      incident_[fill[pairs[k].second]++] = static_cast<std::uint32_t>(2 * k + 1);
+    for (std::size_t t = 0; t < near.size(); ++t) {
+      incident_[fill[pairs[near[t]].first]++] = static_cast<std::uint32_t>(2 * t);
+      incident_[fill[pairs[near[t]].second]++] = static_cast<std::uint32_t>(2 * t + 1);
     }
-    incident_version_ = sys.list.version();
+    incident_version_ = sys.list.near_version();
   }
 
   // The reference path's pair: evaluated and applied at once.
@@ -393,10 +410,12 @@ class ContactLoop final : public ContactForces {
   // Scratch of the threaded and wall passes (kept between steps to avoid reallocating).
   std::vector<PairForce> buf_, wall_buf_;
   std::vector<std::uint8_t> live_, wall_live_;
-  std::vector<std::uint32_t> touch_, prev_touch_;  // overlapping near pairs, this step and the last
+  std::vector<std::uint32_t> touch_, prev_touch_;  // overlapping near pairs, this step and the last,
+  std::size_t touched_ = 0, prev_touched_ = 0;      // in their first touched_ and prev_touched_ slots
   std::uint64_t touch_version_ = ~std::uint64_t{0};  // list version touch_ indexes
   std::vector<std::uint32_t> incident_start_, incident_;
-  std::uint64_t incident_version_ = ~std::uint64_t{0};
+  std::uint64_t incident_version_ = ~std::uint64_t{0};  // near_version() the index is of
+  std::uint64_t clean_version_ = ~std::uint64_t{0};     // list version whose far histories are cleared
 };
 
 template <class Normal>

@@ -154,6 +154,7 @@ void VerletList::refresh_near(const Box& box, const std::vector<Vec3>& x, const 
     if (!in && old < near_.size() && near_[old] == k && k < history->size()) (*history)[k].setZero();
   }
   near_.swap(fresh);
+  ++near_stamp_;
   near_version_ = version_;
   near_due_ = false;
   if (!due) return;

@@ -49,6 +49,8 @@ class VerletList {
   void refresh_near(const Box& box, const std::vector<Vec3>& x, const std::vector<double>& radius,
                     std::vector<Vec3>* history);
   const std::vector<std::uint32_t>& near() const { return near_; }
+  // Changes whenever near() may have changed (a cache of per-near-pair data compares against it).
+  std::uint64_t near_version() const { return near_stamp_; }
   double near_skin() const { return near_skin_; }
   long near_refreshes() const { return near_refreshes_; }
 
@@ -84,6 +86,7 @@ class VerletList {
     for (std::size_t k = 0; k < near_.size(); ++k) near_[k] = static_cast<std::uint32_t>(k);
     near_version_ = version_;
     near_due_ = false;
+    ++near_stamp_;
   }
 
  private:
@@ -102,6 +105,7 @@ class VerletList {
   long near_builds_ = -1;                           // builds_ at the last refilter of the schedule
   mutable bool near_due_ = true;                    // set by needs_rebuild
   long near_refreshes_ = 0;
+  std::uint64_t near_stamp_ = 0;                    // near_version()
 };
 
 // The brute-force O(N^2) oracle: every pair i < j in contact (centre distance < R_i + R_j).

@@ -9,9 +9,12 @@ namespace demcheck {
 
 namespace {
 int g_threads = 1;
-}
+std::size_t g_parallel_minimum = kParallelMinimum;
+}  // namespace
 
 int threads() { return g_threads; }
+std::size_t parallel_minimum() { return g_parallel_minimum; }
+void set_parallel_minimum(std::size_t n) { g_parallel_minimum = n; }
 
 bool threads_available() {
 #ifdef _OPENMP

@@ -18,10 +18,14 @@ int set_threads(int n);
 // Whether this build has OpenMP.
 bool threads_available();
 
-// Loops over fewer elements than this stay on one thread: a fork/join costs a few microseconds,
-// more than the work of a few hundred particles.
-constexpr std::size_t kParallelMinimum = 512;
-inline bool split_loop(std::size_t n) { return n >= kParallelMinimum && threads() > 1; }
+// Loops over fewer elements than this stay on one thread: a step of a few thousand particles
+// lasts some 100 us, and its half a dozen fork/joins cost tens of microseconds on two threads
+// (docs/benchmarks.md: 2 threads were 0.56x at N = 1000, 1.02x at 4000, 1.5x at 32000).
+constexpr std::size_t kParallelMinimum = 8192;
+// The threshold in effect (kParallelMinimum unless set: tests lower it to split small systems).
+std::size_t parallel_minimum();
+void set_parallel_minimum(std::size_t n);
+inline bool split_loop(std::size_t n) { return threads() > 1 && n >= parallel_minimum(); }
 
 }  // namespace demcheck
 

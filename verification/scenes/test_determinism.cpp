@@ -17,6 +17,7 @@ using namespace demcheck;
 namespace {
 std::vector<Snapshot> run_to(const std::string& text, const std::string& path, int threads = 1) {
   set_threads(threads);
+  set_parallel_minimum(512);  // the scenes' 1000 particles split (the default threshold is higher)
   RunOptions o;
   o.progress = false;
   o.output_file = path;
@@ -24,6 +25,7 @@ std::vector<Snapshot> run_to(const std::string& text, const std::string& path, i
   sc.xdmf = false;
   run_scene(sc, o);
   set_threads(1);
+  set_parallel_minimum(kParallelMinimum);
   return read_h5md(path);
 }
 const char* kScene = R"(scene: det
@@ -131,7 +133,9 @@ output: {every: 1.0, contacts: true}
 
 TEST(Determinism, ThreadCountDoesNotChangeTheOutput) {
   if (!threads_available()) GTEST_SKIP() << "built without OpenMP: one thread only";
-  ASSERT_GE(1000u, kParallelMinimum) << "the scenes must be large enough for the loops to split";
+  set_parallel_minimum(512);
+  ASSERT_GE(1000u, parallel_minimum()) << "the scenes must be large enough for the loops to split";
+  set_parallel_minimum(kParallelMinimum);
   const std::string dir = ::testing::TempDir();
   for (const auto& [name, text] : {std::pair<std::string, std::string>{"wall cell", wall_cell()},
                                    std::pair<std::string, std::string>{"settling", kSettling}}) {
