@@ -204,14 +204,20 @@ class ContactLoop final : public ContactForces {
     s.r_eff = p.radius[i] * p.radius[j] / rs;
     s.m_eff = (fi && fj) ? p.mass[i] * p.mass[j] / (p.mass[i] + p.mass[j]) : (fi ? p.mass[i] : p.mass[j]);
     const Vec3 image_v = Vec3(kz * sys.box.le_velocity(), 0.0, 0.0);
-    const Vec3 spin_f = p.radius[i] * wf(sys, i) + p.radius[j] * wf(sys, j);
-    s.v_force = vf(sys, i) - vf(sys, j) - image_v - spin_f.cross(s.n);
     const Vec3 spin_h = p.radius[i] * p.omega[i] + p.radius[j] * p.omega[j];
     s.v_incr = p.v[i] - p.v[j] - image_v - spin_h.cross(s.n);
+    s.same_velocity = sys.scheme != ContactScheme::Consistent;  // then vf, wf are v, omega: the same sum
+    if (s.same_velocity) {
+      s.v_force = s.v_incr;
+    } else {
+      const Vec3 spin_f = p.radius[i] * wf(sys, i) + p.radius[j] * wf(sys, j);
+      s.v_force = vf(sys, i) - vf(sys, j) - image_v - spin_f.cross(s.n);
+    }
 
     const NormalResult nr = normal_.eval(s);
     const Vec3 ft = tang_.eval(s, nr, xi);
-    out.force = (nr.fn + (event_weight(sys, s) - 1.0) * nr.jump) * s.n + ft;
+    const double fn = sys.scheme == ContactScheme::Consistent ? nr.fn + (event_weight(sys, s) - 1.0) * nr.jump : nr.fn;
+    out.force = fn * s.n + ft;
     if (Tangential::kHasHistory) out.nxf = s.n.cross(ft);
     out.d = d;
     out.delta = s.delta;
@@ -365,8 +371,9 @@ class ContactLoop final : public ContactForces {
     s.m_eff = p.mass[i];
     // The wall's material velocity at the surface point under the grain (a turning wall slides).
     const Vec3 vw = wall.rotates() ? wall.surface_velocity(p.x[i] - h * s.n) : wall.velocity;
-    s.v_force = vf(sys, i) - vw - (p.radius[i] * wf(sys, i)).cross(s.n);
     s.v_incr = p.v[i] - vw - (p.radius[i] * p.omega[i]).cross(s.n);
+    s.same_velocity = sys.scheme != ContactScheme::Consistent;
+    s.v_force = s.same_velocity ? s.v_incr : Vec3(vf(sys, i) - vw - (p.radius[i] * wf(sys, i)).cross(s.n));
     Vec3 dummy = Vec3::Zero();
     const NormalResult nr = eval_wall(s);
     const Vec3 ft = tang_.eval(s, nr, hist ? hist[i] : dummy);

@@ -10,6 +10,7 @@ struct ContactState {
   Vec3 n = Vec3::UnitZ();   // unit normal from j to i (walls: from the wall into the domain)
   Vec3 v_force = Vec3::Zero();  // relative contact velocity v_ij used by velocity-dependent forces
   Vec3 v_incr = Vec3::Zero();   // relative contact velocity that grows the tangential history
+  bool same_velocity = false;   // v_force == v_incr by construction (an evaluator may reuse its work)
   double m_eff = 1;         // m_i m_j / (m_i + m_j) (walls: m_i)
   double r_eff = 1;         // R_i R_j / (R_i + R_j) (walls: R_i)
   double dt = 0;            // time step (the history increment is v_incr * dt)

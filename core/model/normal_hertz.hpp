@@ -22,7 +22,8 @@ struct NormalHertz {
   NormalResult eval(const ContactState& s, double y) const {
     const double a = std::sqrt(s.r_eff * s.delta);
     const double vn = s.v_force.dot(s.n);
-    const double gamma = c_sqrt * std::sqrt(s.m_eff * y * a) + c_mass * s.m_eff * a;
+    // (c_sqrt = 0, LAMMPS's gamman: 0 sqrt(x) is the +0 that skipping the root gives)
+    const double gamma = (c_sqrt != 0.0 ? c_sqrt * std::sqrt(s.m_eff * y * a) : 0.0) + c_mass * s.m_eff * a;
     double fn = (4.0 / 3.0) * y * a * s.delta - gamma * vn;
     if (clip && fn < 0) fn = 0;
     return {fn, a, 0.0};  // both parts vanish with delta: no jump

@@ -20,7 +20,8 @@ struct NormalLinear {
 
   NormalResult eval(const ContactState& s) const {
     const double vn = s.v_force.dot(s.n);
-    const double gamma = c_sqrt * std::sqrt(s.m_eff * kn) + c_mass * s.m_eff;
+    // (c_sqrt = 0, LAMMPS's gamman: 0 sqrt(x) is the +0 that skipping the root gives)
+    const double gamma = (c_sqrt != 0.0 ? c_sqrt * std::sqrt(s.m_eff * kn) : 0.0) + c_mass * s.m_eff;
     const double elastic = kn * s.delta;
     double fn = elastic - gamma * vn;
     if (clip && fn < 0) fn = 0;

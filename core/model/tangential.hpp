@@ -6,6 +6,18 @@
 
 namespace demcheck {
 
+// Whether |v| > cap for |v|^2 = sq, with the verdict of sqrt(sq) > cap (what v.norm() > cap
+// gives: Eigen's norm is the root of squaredNorm) but without the square root away from the
+// boundary, where a margin of 1e-12 dwarfs the rounding of cap^2 (a sticking contact, the common
+// case, then costs no root). Where cap^2 is not a normal number the root decides.
+inline bool exceeds(double sq, double cap) {
+  const double c2 = cap * cap;
+  if (!(c2 >= 1e-290 && c2 <= 1e290)) return std::sqrt(sq) > cap;
+  if (sq > c2 * (1.0 + 1e-12)) return true;
+  if (sq < c2 * (1.0 - 1e-12)) return false;
+  return std::sqrt(sq) > cap;
+}
+
 // Frictionless contacts: no tangential force and no history storage at all.
 struct TangentialNone {
   static constexpr bool kHasHistory = false;
@@ -38,33 +50,34 @@ struct TangentialHistory {
 
   Vec3 eval(const ContactState& s, const NormalResult& nr, Vec3& xi) const {
     const Vec3 vti = s.v_incr - s.v_incr.dot(s.n) * s.n;
-    const Vec3 vtf = s.v_force - s.v_force.dot(s.n) * s.n;
+    const Vec3 vtf = s.same_velocity ? vti : Vec3(s.v_force - s.v_force.dot(s.n) * s.n);
     xi += vti * s.dt;
     xi -= xi.dot(s.n) * s.n;
     const double kt = kt0 * nr.scale;
-    const double gt = c_sqrt * std::sqrt(s.m_eff * kt) + c_mass * s.m_eff * nr.scale;
+    // (c_sqrt = 0, LAMMPS's gammat: 0 sqrt(x) is the +0 that skipping the root gives)
+    const double gt = (c_sqrt != 0.0 ? c_sqrt * std::sqrt(s.m_eff * kt) : 0.0) + c_mass * s.m_eff * nr.scale;
     const double cap = mu * std::fabs(nr.fn);
     if (convention == Convention::Liggghts) {
       Vec3 ft = -kt * xi;
-      const double mag = ft.norm();
-      if (mag > cap) {
-        ft *= cap / mag;
+      const double sq = ft.squaredNorm();
+      if (exceeds(sq, cap)) {
+        ft *= cap / std::sqrt(sq);
         xi = -ft / kt;
         return ft;
       }
       return ft - gt * vtf;
     }
     Vec3 ft = -(kt * xi + gt * vtf);
-    const double mag = ft.norm();
+    const double sq = ft.squaredNorm();
     if (convention == Convention::Coulomb) {
-      if (mag > cap) {
-        ft *= cap / mag;
+      if (exceeds(sq, cap)) {
+        ft *= cap / std::sqrt(sq);
         xi = (kt > 0) ? Vec3(-ft / kt) : Vec3(Vec3::Zero());
       }
       return ft;
     }
-    if (mag > cap) {
-      const double ratio = cap / mag;
+    if (exceeds(sq, cap)) {
+      const double ratio = cap / std::sqrt(sq);
       const Vec3 damp = (kt > 0) ? Vec3(gt * vtf / kt) : Vec3(Vec3::Zero());
       xi = ratio * (xi + damp) - damp;
       ft *= ratio;
