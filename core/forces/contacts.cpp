@@ -21,6 +21,10 @@ class ContactLoop final : public ContactForces {
   // each particle sum its own pairs in ascending pair order -- the order the serial loop adds them
   // in, so both paths give bit-identical forces whatever the thread count.
   void compute(System& sys, std::vector<SnapshotContact>* collect) override {
+    // A caller that built the list itself (not through VelocityVerlet) has not refiltered it.
+    if (!sys.list.near_current())
+      sys.list.refresh_near(sys.box, sys.particles.x, sys.particles.radius,
+                            Tangential::kHasHistory ? &sys.pair_history : nullptr);
     const auto& pairs = sys.list.pairs();
     Vec3* hist = Tangential::kHasHistory ? sys.pair_history.data() : nullptr;
     Deepest deepest;

@@ -49,6 +49,8 @@ class VerletList {
   void refresh_near(const Box& box, const std::vector<Vec3>& x, const std::vector<double>& radius,
                     std::vector<Vec3>* history);
   const std::vector<std::uint32_t>& near() const { return near_; }
+  // Whether near() was filtered from the current list (refresh_near after every build).
+  bool near_current() const { return near_version_ == version_; }
   // Changes whenever near() may have changed (a cache of per-near-pair data compares against it).
   std::uint64_t near_version() const { return near_stamp_; }
   double near_skin() const { return near_skin_; }
