@@ -167,15 +167,20 @@ class ContactLoop final : public ContactForces {
           if (t == m || touch_[t] != k) hist[k].setZero();
         }
       } else {
-        std::size_t t = 0;
-        for (std::uint32_t k = 0; k < pairs.size(); ++k) {
-          while (t < m && touch_[t] < k) ++t;
-          if ((t == m || touch_[t] != k) && (hist[k].array() != 0.0).any()) hist[k].setZero();  // exact test
-        }
+        clear_histories_outside(pairs.size(), touch_.data(), m, hist);
       }
     }
     touch_version_ = sys.list.version();
     return m;
+  }
+
+  // Clear the history of every listed pair k < np that is not in keep[0, nk) (ascending).
+  static void clear_histories_outside(std::size_t np, const std::uint32_t* keep, std::size_t nk, Vec3* hist) {
+    std::size_t t = 0;
+    for (std::size_t k = 0; k < np; ++k) {
+      while (t < nk && keep[t] < k) ++t;
+      if ((t == nk || keep[t] != k) && (hist[k].array() != 0.0).any()) hist[k].setZero();  // exact test
+    }
   }
 
   // The pair (i, j) with tangential history xi: false (and xi cleared) when the particles do not
@@ -241,11 +246,7 @@ class ContactLoop final : public ContactForces {
     if (Tangential::kHasHistory && clean_version_ != sys.list.version()) {
       // After a rebuild, a history carried over to a pair outside near() (apart) is cleared, as
       // the serial path does; near pairs are cleared by eval_pair when apart.
-      std::size_t t = 0;
-      for (std::size_t k = 0; k < pairs.size(); ++k) {
-        while (t < nn && near[t] < k) ++t;
-        if ((t == nn || near[t] != k) && (hist[k].array() != 0.0).any()) hist[k].setZero();  // exact test
-      }
+      clear_histories_outside(pairs.size(), near.data(), nn, hist);
       clean_version_ = sys.list.version();
     }
     buf_.resize(nn);
