@@ -5,6 +5,8 @@
 // image offsets), walls; 2D and 3D; linear and Hertz; with and without friction.
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
 #include <algorithm>
 #include <set>
 
@@ -66,6 +68,53 @@ TEST(FastEqualsReference, ListHoldsExactlyTheOracleContacts) {
     EXPECT_EQ(contacts_in_list(s), std::set<Pair>(later.begin(), later.end()))
         << "after 40 steps, dim " << c.o.dimension << " seed " << c.o.seed;
   }
+}
+
+// The contact loop visits only VerletList::near(): every touching pair must be in it at every
+// step, across its refilters and the list's rebuilds. The grains start apart on a lattice and move
+// with the affine flow of a fast Lees-Edwards shear, so the shear across a pair is what brings
+// neighbours into contact: a skin test that forgot it (the sheared frame's |s| (2 R + 2 u) term)
+// misses contacts here.
+TEST(FastEqualsReference, NearListHoldsEveryContactEveryStep) {
+  long refilters = 0, builds = 0, steps = 0, touching = 0;
+  for (Case c : cases()) {
+    if (!c.o.lees_edwards) continue;
+    c.o.phi = 0.2;  // room for the lattice
+    System s = test::random_system(c.o);
+    s.box.le_offset = c.o.le_offset * s.box.length.x();
+    s.box.le_rate = 1.0;
+    const double a = 1.25;  // spacing in a layer, above the largest diameter 1.2
+    const int nx = int(s.box.length.x() / a), ny = c.o.dimension == 3 ? int(s.box.length.y() / a) : 1;
+    const double zc = s.box.lo.z() + 0.5 * s.box.length.z();
+    for (std::size_t i = 0; i < s.particles.size(); ++i) {
+      const int ix = int(i) % nx, iy = (int(i) / nx) % ny, iz = int(i) / (nx * ny);
+      // layers 1 d apart, every other one shifted by half a spacing: apart (but for a rare
+      // pair of large grains), and the shear brings grains over each other
+      s.particles.x[i] = Vec3((ix + 0.5 + 0.5 * (iz % 2)) * a, c.o.dimension == 3 ? (iy + 0.5) * a : 0.0, iz + 0.5);
+      ASSERT_LT(s.particles.x[i].z(), s.box.length.z()) << "lattice does not fit";
+      s.particles.v[i] = 0.02 * s.particles.v[i] + Vec3(s.box.le_rate * (s.particles.x[i].z() - zc), 0, 0);
+      s.particles.omega[i].setZero();
+    }
+    VelocityVerlet vv(s);
+    vv.setup();
+    for (int k = 0; k < 1500; ++k) {
+      vv.step();
+      std::set<Pair> near;
+      for (const std::uint32_t q : s.list.near()) near.insert(s.list.pairs()[q]);
+      for (const Pair& q : brute_force_contacts(s.box, s.particles.x, s.particles.radius)) {
+        ASSERT_TRUE(near.count(q)) << "pair " << q.first << "-" << q.second << " touches outside near() at step "
+                                   << k << ", dim " << c.o.dimension << " seed " << c.o.seed;
+        ++touching;
+      }
+    }
+    refilters += s.list.near_refreshes();
+    builds += s.list.builds();
+    steps += 1500;
+  }
+  std::printf("%ld steps, %ld builds, %ld refilters, %ld contacts checked\n", steps, builds, refilters, touching);
+  EXPECT_GT(touching, steps);          // contacts happen: there is something to miss
+  EXPECT_LT(refilters, steps);         // the near list outlives a step
+  EXPECT_GT(refilters, builds);        // and is refiltered between the list's builds
 }
 
 // Forces of the list-driven loop against the O(N^2) loop on the same state and histories. The two
