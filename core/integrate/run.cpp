@@ -54,6 +54,26 @@ double speed_limit(const Scene& sc, const System& s) {
   return 100.0 * v;
 }
 
+// A free grain past a bound of the box by more than its diameter has left the domain: every bound of
+// a non-periodic axis but the top of z, which is open (vertically unbounded domains: saltation may
+// fly above the box; the cell list clamps it to the top cells). In 2D the y slab is not checked.
+void check_inside(const System& s, std::size_t i) {
+  const Particles& p = s.particles;
+  if (!p.is_free(i)) return;
+  static constexpr const char* kAxis[3] = {"x", "y", "z"};
+  for (int a = 0; a < 3; ++a) {
+    if (s.box.periodic[a] || (a == 1 && s.dimension == 2)) continue;
+    const double lo = s.box.lo[a], hi = lo + s.box.length[a], margin = 2.0 * p.radius[i];
+    const bool below = p.x[i][a] < lo - margin, above = a != 2 && p.x[i][a] > hi + margin;
+    if (!below && !above) continue;
+    throw StabilityError(fmt::format(
+        "step {}: particle {} left the box through its {} {} bound ({} = {:.4g}, the box spans [{:.4g}, {:.4g}]). "
+        "Likely cause: it passed through the holes of a glued base (make it thicker: walls[k].thickness) or "
+        "through a wall; a non-periodic axis needs a wall or a glued base at each end the grains reach.",
+        s.step, p.id[i], below ? "lower" : "upper", kAxis[a], kAxis[a], p.x[i][a], lo, hi));
+  }
+}
+
 }  // namespace
 
 void check_stability(const System& s, double max_overlap_fraction, double vmax, const TimestepInfo& info) {
@@ -69,6 +89,7 @@ void check_stability(const System& s, double max_overlap_fraction, double vmax, 
           "step {}: particle {} moves at {:.4g}, more than 100 times any speed the scene imposes ({:.4g}): "
           "runaway energy. Likely cause: dt too large (dt/t_c = {:.3g}) or an overlap deep enough to launch it.",
           s.step, p.id[i], p.v[i].norm(), vmax / 100.0, info.dt_over_tc()));
+    check_inside(s, i);
   }
   check_overlap(s, max_overlap_fraction, info);
 }

@@ -48,7 +48,9 @@ struct RunResult {
 RunResult run_scene(const Scene& scene, const RunOptions& options);
 
 // Checks positions/velocities for NaN/inf, overlaps deeper than `max_overlap_fraction` of the
-// smaller radius and runaway speeds; throws StabilityError naming the particle and the cause.
+// smaller radius, runaway speeds and free grains that left the box (past a non-periodic bound by
+// more than their diameter; the top of z is open); throws StabilityError naming the particle and
+// the cause.
 void check_stability(const System& sys, double max_overlap_fraction, double speed_limit,
                      const TimestepInfo& info);
 // The overlap part alone, from the deepest contact the last force pass recorded (every step).

@@ -156,3 +156,34 @@ TEST(StabilityMap, CellsAreStableInaccurateAndUnstableWhereTheNumbersSay) {
     }
   }
 }
+
+TEST(Stability, AGrainThatLeavesTheBoxStopsTheRunButTheTopIsOpen) {
+  // A grain falls from z = 1 in a box periodic in x with nothing under it: past z = -2r = -1 (at
+  // t = 2) it has left the domain, and the run stops naming it. The same grain thrown upwards at 5
+  // climbs past the box's top (z = 10) to 13.5 and is still at 13 by t = 6: the top of z is open
+  // (vertically unbounded domains), so that run goes on.
+  const auto scene = [](const char* velocity) {
+    return std::string(R"(scene: leak
+dimension: 2
+domain: {size: [10, 10], periodic: [x]}
+particles:
+  list:
+    - {position: [5, 1], velocity: )") + velocity + R"(, radius: 0.5}
+contact: {normal: {law: linear, stiffness: 1000, restitution: 0.5}}
+forces: [{gravity: [0, -1]}]
+time: {dt_over_tc: 0.02, duration: 6}
+stability: {check_every: 10}
+)";
+  };
+  RunOptions o;
+  o.progress = false;
+  try {
+    run_scene(load_scene_text(scene("[0, 0]"), "leak.yaml"), o);
+    FAIL() << "a grain falling out of the box must stop the run";
+  } catch (const StabilityError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("particle 0 left the box through its lower z bound"), std::string::npos) << m;
+    EXPECT_NE(m.find("glued base"), std::string::npos) << m;
+  }
+  EXPECT_NO_THROW(run_scene(load_scene_text(scene("[0, 5]"), "up.yaml"), o));
+}
