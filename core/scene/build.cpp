@@ -140,7 +140,7 @@ void add_particles(const Scene& sc, System& s) {
     }
     PackingRequest req;
     req.dimension = sc.dimension;
-    req.method = "random";
+    req.method = w.packing;
     req.fill = true;
     req.lo = s.box.lo;
     req.hi = s.box.lo + s.box.length;

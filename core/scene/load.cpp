@@ -206,6 +206,7 @@ void load_walls(const MapReader& root, Scene& sc) {
     } else {
       ws.side = w.choice("side", {"bottom", "top"});
       ws.thickness = w.positive_or<double>("thickness", 3.0);
+      ws.packing = w.choice("packing", {"random", "lattice"}, "random");
       if (sc.periodic[2]) throw w.error("side", "glued walls bound z, which must not be periodic");
       ws.pressure = w.positive_or<double>("pressure", 0.0);
       ws.mass = w.positive_or<double>("mass", 0.0);

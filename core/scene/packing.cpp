@@ -111,34 +111,48 @@ std::vector<Vec3> place_particles(const Box& box, const PackingRequest& req, Ran
   std::vector<Vec3> out;
   out.reserve(req.radii.size());
   if (req.method == "lattice") {
-    const double s = 2.0 * rmax * (1.0 + 1e-9);
+    double s[3] = {2.0 * rmax * (1.0 + 1e-9), 2.0 * rmax * (1.0 + 1e-9), 2.0 * rmax * (1.0 + 1e-9)};
     double lo[3], hi[3];
     long n[3];
     double sites_d = 1.0;
     for (int a = 0; a < 3; ++a) {
       range(a, rmax, lo[a], hi[a]);
       const bool per = box.periodic[a] && hi[a] - lo[a] >= box.length[a];
-      const double na = (req.dimension == 2 && a == 1) ? 1.0 : std::floor((hi[a] - lo[a]) / s) + (per ? 0 : 1);
+      const double na = (req.dimension == 2 && a == 1) ? 1.0 : std::floor((hi[a] - lo[a]) / s[a]) + (per ? 0 : 1);
       n[a] = na >= 1 ? static_cast<long>(na) : 0;  // na <= 1e9 + 1 (checked above): the cast is exact
+      if (req.fill && per && n[a] >= 1) s[a] = box.length[a] / double(n[a]);  // no seam wider than a step
       sites_d *= double(n[a]);
+    }
+    if (req.fill) {  // every site, as far as the pool goes
+      for (long iz = 0; iz < n[2]; ++iz)
+        for (long iy = 0; iy < n[1]; ++iy)
+          for (long ix = 0; ix < n[0] && out.size() < req.radii.size(); ++ix) {
+            const Vec3 x(lo[0] + ix * s[0], req.dimension == 2 ? 0.0 : lo[1] + iy * s[1], lo[2] + iz * s[2]);
+            const double r = req.radii[out.size()];
+            if ((req.admissible && !req.admissible(x, r)) || grid.overlaps(x, r)) continue;
+            grid.insert(x, r);
+            if (placed_radii) placed_radii->push_back(req.radii[out.size()]);
+            out.push_back(x);
+          }
+      return out;
     }
     // Only as many sites as particles are ever visited; the count is capped so it cannot overflow.
     const long sites = static_cast<long>(std::min(sites_d, 9e18));
     if (static_cast<std::size_t>(sites) < req.radii.size())
       throw std::runtime_error(fmt::format(
           "impossible packing: a lattice of spacing {:.4g} holds {} sites in the region, {} particles asked for; "
-          "enlarge the domain or lower the count", s, sites, req.radii.size()));
+          "enlarge the domain or lower the count", s[0], sites, req.radii.size()));
     for (long iz = 0; iz < n[2] && out.size() < req.radii.size(); ++iz)
       for (long iy = 0; iy < n[1] && out.size() < req.radii.size(); ++iy)
         for (long ix = 0; ix < n[0] && out.size() < req.radii.size(); ++ix)
         {
-          const Vec3 x(lo[0] + ix * s, req.dimension == 2 ? 0.0 : lo[1] + iy * s, lo[2] + iz * s);
+          const Vec3 x(lo[0] + ix * s[0], req.dimension == 2 ? 0.0 : lo[1] + iy * s[1], lo[2] + iz * s[2]);
           if (!req.admissible || req.admissible(x, req.radii[out.size()])) out.push_back(x);
         }
     if (out.size() < req.radii.size())
       throw std::runtime_error(fmt::format(
           "impossible packing: the lattice of spacing {:.4g} holds {} sites clear of the walls, {} particles asked "
-          "for; enlarge the domain or lower the count", s, out.size(), req.radii.size()));
+          "for; enlarge the domain or lower the count", s[0], out.size(), req.radii.size()));
     (void)rng;
     return out;
   }

@@ -30,8 +30,9 @@ struct PackingRequest {
   Vec3 lo, hi;                 // region for the centres' admissible range (see place_*)
   std::string method = "random";
   int dimension = 3;
-  bool fill = false;           // random: place as many as fit (radii is then a generator pool;
-                               // the radii actually placed are returned through `placed_radii`)
+  bool fill = false;           // place as many as fit (radii is then a generator pool; the radii
+                               // actually placed are returned through `placed_radii`); a filled
+                               // lattice divides each periodic axis evenly (no wider seam)
   // When set, a centre x of a particle of radius r is used only if admissible(x, r): a grain
   // must not start in contact with a wall (a drum's cylinder, a plane through the region).
   std::function<bool(const Vec3&, double)> admissible;

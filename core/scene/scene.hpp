@@ -69,6 +69,9 @@ struct WallSpec {
   Vec3 center = Vec3::Zero();        // plane: a point on its rotation axis (default: point)
   std::string side = "bottom";       // glued: bottom | top (of the z range)
   double thickness = 3.0;            // glued: band thickness
+  // glued: random (sequential addition, rough; in 2D it leaves holes a grain can pass) | lattice
+  // (rows at the largest diameter, the period divided evenly: no gap wider than d_max - 2 r_min)
+  std::string packing = "random";
   double pressure = 0.0;             // glued: > 0 holds the wall at this confining stress (z free)
   double mass = 0.0;                 // glued + pressure: inertia of the wall (0: its grains' mass)
   double damping = 0.0;              // glued + pressure: viscous damping c of its z motion (force/velocity)
