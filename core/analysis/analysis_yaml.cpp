@@ -13,6 +13,14 @@ void read_analysis_options(const MapReader& a, AnalyzeOptions& o) {
   }
   if (a.has("width")) o.width = {a.positive<double>("width")};
   if (a.has("spacing")) o.spacing = {a.positive<double>("spacing")};
+  if (auto l = a.optional_map("layers")) {  // variable layers (layers.hpp): {solid, min, max} in d
+    o.variable_layers = true;
+    o.layer_rule.solid = l->positive_or<double>("solid", o.layer_rule.solid);
+    o.layer_rule.min = l->positive_or<double>("min", o.layer_rule.min);
+    o.layer_rule.max = l->positive_or<double>("max", o.layer_rule.max);
+    if (o.layer_rule.max < o.layer_rule.min) throw l->error("max", "the thickest layer must not be thinner than 'min'");
+    l->finish();
+  }
   o.blocks = std::size_t(a.positive_or<std::int64_t>("blocks", std::int64_t(o.blocks)));
   o.bootstrap.resamples = std::size_t(a.positive_or<std::int64_t>("resamples", std::int64_t(o.bootstrap.resamples)));
   // Yield-metric binning (docs/summary_keys.md): coarser for small data sets.

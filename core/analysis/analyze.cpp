@@ -144,6 +144,20 @@ AnalyzeResult analyze(const AnalyzeOptions& opt) {
 
   CoarseGrainOptions cgo;
   cgo.grid = make_grid(opt, first, d);
+  if (opt.variable_layers) {
+    GridSpec& g = cgo.grid;
+    if (!g.gridded[2] || g.gridded[0] || g.gridded[1])
+      throw std::invalid_argument("variable layers are layers along z: give --axes z");
+    // A first pass over the frames for their solid (sphere slices), resolving the thinnest layer
+    SolidProfile solid(g.lo.z(), g.hi.z(), 0.25 * opt.layer_rule.min * d);
+    for (std::size_t k = 0; k < refs.size(); ++k) {
+      Snapshot s = k == 0 ? first : sources[refs[k].source]->read(refs[k].frame);
+      if (k > 0 && opt.plane_xy) lammps_xy_to_xz(s);
+      solid.add(s);
+    }
+    g.z_edges = solid.edges(opt.layer_rule, d);
+    g.cells[2] = int(g.z_edges.size()) - 1;
+  }
   cgo.particle_density = opt.particle_density;
   cgo.diameter = opt.diameter;
   cgo.include_fixed = opt.include_fixed;
@@ -270,9 +284,9 @@ AnalyzeResult analyze(const AnalyzeOptions& opt) {
   if (transport.present()) {
     const GridSpec& g = res.fields.grid;
     if (g.gridded[2] && !g.gridded[0] && !g.gridded[1])
-      res.transport = transport.metrics(res.fields, opt.buoyant_gravity_z);
+      res.transport = transport.metrics(res.fields, opt.buoyant_gravity_x, opt.buoyant_gravity_z);
     else
-      res.warnings.push_back("the frames carry a flowing fluid: its momentum-balance checks need layers (--axes z)");
+      res.warnings.push_back("the frames carry a fluid: its momentum-balance checks need layers (--axes z)");
   }
 
   res.frames = refs.size();
@@ -299,6 +313,7 @@ nlohmann::json summary_json(const AnalyzeResult& r, const AnalyzeOptions& opt) {
   j["grid"] = {{"axes", axes.empty() ? "none" : axes},
                {"cells", {g.cells[0], g.cells[1], g.cells[2]}},
                {"lo", {g.lo.x(), g.lo.y(), g.lo.z()}},
+               {"z_edges", g.z_edges},
                {"hi", {g.hi.x(), g.hi.y(), g.hi.z()}},
                {"width", {g.width.x(), g.width.y(), g.width.z()}},
                {"cutoff_widths", g.cutoff}};

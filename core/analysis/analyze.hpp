@@ -14,6 +14,7 @@
 #include "core/analysis/coarse_grain.hpp"
 #include "core/analysis/drum.hpp"
 #include "core/analysis/fits.hpp"
+#include "core/analysis/layers.hpp"
 #include "core/analysis/rheology.hpp"
 #include "core/analysis/transport.hpp"
 
@@ -31,6 +32,10 @@ struct AnalyzeOptions {
   std::array<bool, 3> axes = {false, false, true};  // gridded axes (default: layers along z)
   std::vector<double> width;             // kernel sd per gridded axis (1 value: all); empty: d
   std::vector<double> spacing;           // cell size per gridded axis; empty: width / 2
+  // Layers of variable thickness (layers.hpp; axes z only): their edges from the frames' solid by
+  // `layer_rule`, in place of `spacing` along z.
+  bool variable_layers = false;
+  LayerRule layer_rule;
   std::vector<double> lo, hi;            // region per axis (3 values); empty: the box
   double cutoff = 3.0;                   // kernel cut-off in widths
   double t_from = -std::numeric_limits<double>::infinity();  // frames with t_from <= t <= t_to
@@ -49,8 +54,10 @@ struct AnalyzeOptions {
   std::optional<DrumGeometry> drum;      // a rotating drum (axis y): angle of repose and profiles
   bool drum_from_scene = false;          // `drum: scene`: the caller fills `drum` from the scene's cylinder
   // The buoyant gravity's z component g~_z = g_z (1 - rho_f/rho_p), for the overburden of the
-  // transport checks (transport.hpp); NaN: not known, the weight balance is skipped.
+  // transport checks (transport.hpp); NaN: not known, the weight balance is skipped. Its x component
+  // (along a slope) is the load of a gravity flow's x balance; NaN skips that in a fluid at rest.
   double buoyant_gravity_z = std::numeric_limits<double>::quiet_NaN();
+  double buoyant_gravity_x = std::numeric_limits<double>::quiet_NaN();
   std::function<void(std::size_t done, std::size_t total)> progress;  // per frame; may be empty
   // Sees every selected frame as the analysis does (mapped to x-z, masses and image velocity set);
   // may be empty. `demcheck validate` identifies the contact law with it (contact_law.hpp).

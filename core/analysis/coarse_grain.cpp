@@ -51,6 +51,13 @@ CoarseGrainer::CoarseGrainer(const CoarseGrainOptions& opt) : opt_(opt) {
     kernel_[a] = AxisKernel(g.width[a], g.cutoff);
   }
   if (!(g.cutoff > 0)) throw std::invalid_argument("grid: the kernel cut-off must be > 0 widths");
+  if (!g.z_edges.empty()) {
+    const std::vector<double>& e = g.z_edges;
+    if (!g.gridded[2] || e.size() != std::size_t(g.cells[2]) + 1 || e.front() != g.lo.z() || e.back() != g.hi.z())
+      throw std::invalid_argument("grid: variable layers need z gridded and cells + 1 edges from lo.z to hi.z");
+    for (std::size_t c = 0; c + 1 < e.size(); ++c)
+      if (!(e[c + 1] > e[c])) throw std::invalid_argument("grid: the layers' z edges must increase");
+  }
   cells_.resize(opt_.grid.size());
 }
 
@@ -121,13 +128,12 @@ void CoarseGrainer::add_grain(const Vec3& x0, const Vec3& v0, double mass, doubl
       out.push_back({0, 1.0 / s.box.length[a], 0.0});
       return;
     }
-    const double h = g.spacing(a), cut = kernel_[a].support();
-    const int c0 = std::max(0, int(std::floor((xa - cut - g.lo[a]) / h)));
-    const int c1 = std::min(g.cells[a] - 1, int(std::floor((xa + cut - g.lo[a]) / h)));
+    const double cut = kernel_[a].support();
+    const int c0 = std::max(0, g.cell_of(a, xa - cut)), c1 = std::min(g.cells[a] - 1, g.cell_of(a, xa + cut));
     for (int c = c0; c <= c1; ++c) {
-      const double a0 = g.lo[a] + c * h;
-      const double w = kernel_[a].cell_weight(a0, a0 + h, xa);
-      if (w > 0) out.push_back({c, w, xa - (a0 + 0.5 * h)});
+      const double a0 = g.edge(a, c), a1 = g.uniform(a) ? a0 + g.spacing(a) : g.edge(a, c + 1);
+      const double w = kernel_[a].cell_weight(a0, a1, xa);
+      if (w > 0) out.push_back({c, w, xa - (g.uniform(a) ? a0 + 0.5 * g.spacing(a) : 0.5 * (a0 + a1))});
     }
   };
   const Images iz = g.gridded[2] ? images(s.box.periodic[2], x0.z(), x0.z(), g.lo.z(), g.hi.z(),
@@ -182,13 +188,12 @@ void CoarseGrainer::add_contact(const Vec3& xi, const Vec3& branch, const Vec3& 
       out.push_back({0, 1.0 / s.box.length[a]});
       return;
     }
-    const double h = g.spacing(a), cut = kernel_[a].support();
+    const double cut = kernel_[a].support();
     const double lo = std::min(x0, x0 - dx), hi = std::max(x0, x0 - dx);
-    const int c0 = std::max(0, int(std::floor((lo - cut - g.lo[a]) / h)));
-    const int c1 = std::min(g.cells[a] - 1, int(std::floor((hi + cut - g.lo[a]) / h)));
+    const int c0 = std::max(0, g.cell_of(a, lo - cut)), c1 = std::min(g.cells[a] - 1, g.cell_of(a, hi + cut));
     for (int c = c0; c <= c1; ++c) {
-      const double a0 = g.lo[a] + c * h;
-      const double w = dx == 0.0 ? kernel_[a].cell_weight(a0, a0 + h, x0) : kernel_[a].segment_weight(a0, a0 + h, x0, dx);
+      const double a0 = g.edge(a, c), a1 = g.uniform(a) ? a0 + g.spacing(a) : g.edge(a, c + 1);
+      const double w = dx == 0.0 ? kernel_[a].cell_weight(a0, a1, x0) : kernel_[a].segment_weight(a0, a1, x0, dx);
       if (w > 0) out.push_back({c, w});
     }
   };

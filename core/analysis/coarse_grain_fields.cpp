@@ -32,10 +32,23 @@ double derivative(const std::vector<double>& T, const GridSpec& g, std::size_t k
   };
   double tm = kNaN, tp = kNaN, t0 = T[k];
   const bool hm = at(-1, tm), hp = at(+1, tp);
-  const double h = g.spacing(a);
-  if (hm && hp) return (tp - tm) / (2 * h);
-  if (hp && std::isfinite(t0)) return (tp - t0) / h;
-  if (hm && std::isfinite(t0)) return (t0 - tm) / h;
+  if (g.uniform(a)) {
+    const double h = g.spacing(a);
+    if (hm && hp) return (tp - tm) / (2 * h);
+    if (hp && std::isfinite(t0)) return (tp - t0) / h;
+    if (hm && std::isfinite(t0)) return (t0 - tm) / h;
+    return kNaN;
+  }
+  // Layers of variable thickness: differences over the distances between the layers' centres (a
+  // wrapped neighbour lies one span beyond)
+  const auto centre = [&](int c) {
+    const int w = (c % n + n) % n;
+    return 0.5 * (g.edge(a, w) + g.edge(a, w + 1)) + double((c - w) / n) * (g.hi[a] - g.lo[a]);
+  };
+  const double zm = centre(i[a] - 1), z0 = centre(i[a]), zp = centre(i[a] + 1);
+  if (hm && hp) return (tp - tm) / (zp - zm);
+  if (hp && std::isfinite(t0)) return (tp - t0) / (zp - z0);
+  if (hm && std::isfinite(t0)) return (t0 - tm) / (z0 - zm);
   return kNaN;
 }
 

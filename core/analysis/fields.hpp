@@ -9,7 +9,9 @@
 // density is per unit volume of the slab whose thickness is the box's y edge, so that rho, P^c and
 // P^k have their 3D units.
 #pragma once
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstddef>
 #include <vector>
 
@@ -29,8 +31,20 @@ struct GridSpec {
   Vec3 width = Vec3::Ones();        // Gaussian standard deviation per gridded axis
   double cutoff = 3.0;              // kernel truncated at cutoff * width and renormalised
 
+  // Layers of variable thickness (physics.md §2.6): when not empty, the cells[2] + 1 edges of the z
+  // cells, increasing from lo.z to hi.z; empty: cells of equal thickness.
+  std::vector<double> z_edges;
+
   std::size_t size() const { return std::size_t(cells[0]) * cells[1] * cells[2]; }
-  double spacing(int a) const { return (hi[a] - lo[a]) / cells[a]; }
+  bool uniform(int a) const { return a != 2 || z_edges.empty(); }
+  double spacing(int a) const { return (hi[a] - lo[a]) / cells[a]; }  // of a uniform axis
+  // Lower edge of cell c along axis a (c = cells[a]: the upper edge of the last).
+  double edge(int a, int c) const { return uniform(a) ? lo[a] + c * spacing(a) : z_edges[std::size_t(c)]; }
+  // The cell holding coordinate x along a (floor; may be -1 or cells[a] and beyond outside).
+  int cell_of(int a, double x) const {
+    if (uniform(a)) return int(std::floor((x - lo[a]) / spacing(a)));
+    return int(std::upper_bound(z_edges.begin(), z_edges.end(), x) - z_edges.begin()) - 1;
+  }
   std::size_t index(int ix, int iy, int iz) const {
     return std::size_t(ix) + std::size_t(cells[0]) * (std::size_t(iy) + std::size_t(cells[1]) * iz);
   }
@@ -39,7 +53,8 @@ struct GridSpec {
     const int ix = int(k % cells[0]), iy = int((k / cells[0]) % cells[1]), iz = int(k / (std::size_t(cells[0]) * cells[1]));
     const int i[3] = {ix, iy, iz};
     Vec3 c;
-    for (int a = 0; a < 3; ++a) c[a] = lo[a] + (i[a] + 0.5) * spacing(a);
+    for (int a = 0; a < 3; ++a)
+      c[a] = uniform(a) ? lo[a] + (i[a] + 0.5) * spacing(a) : 0.5 * (z_edges[std::size_t(i[a])] + z_edges[std::size_t(i[a]) + 1]);
     return c;
   }
 };

@@ -56,12 +56,14 @@ void write_fields_h5(const std::string& path, const Fields& f, const LocalRheolo
     h5::Group grid = h5::create_group(file.id(), "grid");
     for (int a = 0; a < 3; ++a) {
       std::vector<double> c(g.cells[a]);
-      for (int i = 0; i < g.cells[a]; ++i) c[i] = g.lo[a] + (i + 0.5) * g.spacing(a);
+      for (int i = 0; i < g.cells[a]; ++i) c[i] = g.center(g.index(a == 0 ? i : 0, a == 1 ? i : 0, a == 2 ? i : 0))[a];
       const std::string name(1, "xyz"[a]);
       h5::write_array(grid.id(), name, {hsize_t(c.size())}, c.data());
     }
     h5::write_attribute(grid.id(), "gridded", std::vector<int>{g.gridded[0], g.gridded[1], g.gridded[2]});
     h5::write_array(grid.id(), "lo", {3}, g.lo.data());
+    if (!g.z_edges.empty())  // layers of variable thickness
+      h5::write_array(grid.id(), "z_edges", {hsize_t(g.z_edges.size())}, g.z_edges.data());
     h5::write_array(grid.id(), "hi", {3}, g.hi.data());
     h5::write_array(grid.id(), "width", {3}, g.width.data());
     h5::write_attribute(grid.id(), "cutoff_widths", g.cutoff);

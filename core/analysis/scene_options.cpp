@@ -16,8 +16,9 @@ void complete_from_scene(AnalyzeOptions& o, const Scene& sc) {
                                  : sc.fluid             ? sc.fluid->viscosity
                                  : sc.lubrication       ? sc.lubrication->viscosity
                                                         : 0.0;
-  if (sc.gravity && !std::isfinite(o.buoyant_gravity_z))
-    o.buoyant_gravity_z = sc.gravity->z() * (sc.fluid ? 1.0 - sc.fluid->density / sc.particles.density : 1.0);
+  const double buoyant = sc.fluid ? 1.0 - sc.fluid->density / sc.particles.density : 1.0;
+  if (sc.gravity && !std::isfinite(o.buoyant_gravity_z)) o.buoyant_gravity_z = sc.gravity->z() * buoyant;
+  if (sc.gravity && !std::isfinite(o.buoyant_gravity_x)) o.buoyant_gravity_x = sc.gravity->x() * buoyant;
 }
 
 }  // namespace demcheck

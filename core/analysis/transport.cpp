@@ -26,7 +26,8 @@ nlohmann::json transport_json(const TransportMetrics& m) {
     for (double x : v) a.push_back(num(x));
     return a;
   };
-  return {{"imposed_stress", num(m.imposed_stress)},
+  return {{"flowing", m.flowing},
+          {"imposed_stress", num(m.imposed_stress)},
           {"shear_balance_error", num(m.shear_balance_error)},
           {"weight_balance_error", num(m.weight_balance_error)},
           {"vertical_balance_error", num(m.vertical_balance_error)},
@@ -40,29 +41,45 @@ nlohmann::json transport_json(const TransportMetrics& m) {
 
 void TransportAccumulator::add(const Snapshot& s) {
   const FluidProfile& f = s.fluid;
-  // A profile needs a grid of at least two nodes, a velocity per node and a stress per face.
-  if (f.z.size() < 2 || f.u.size() != f.z.size() || f.stress.size() + 1 != f.z.size()) return;
+  // A profile needs a grid of at least two nodes, a velocity per node and a stress per face; a fluid
+  // at rest has no profile, only the drag on the grains.
+  const bool profile = f.z.size() >= 2 && f.u.size() == f.z.size() && f.stress.size() + 1 == f.z.size();
+  const bool drag = !s.fluid_force.empty() && s.fluid_force.size() == s.size();
   if (frames_ == 0) {
-    z_faces_.resize(f.stress.size());
-    for (std::size_t k = 0; k < f.stress.size(); ++k) z_faces_[k] = 0.5 * (f.z[k] + f.z[k + 1]);
-    stress_sum_.assign(f.stress.size(), 0.0);
-    top_stress_ = f.top_stress;
-    z_nodes_ = f.z;
-    mass_sum_.assign(f.z.size(), 0.0);
-    drag_z_sum_.assign(f.z.size(), 0.0);
+    if (!profile && !drag) return;  // no fluid
+    flowing_ = profile;
+    if (profile) {
+      z_faces_.resize(f.stress.size());
+      for (std::size_t k = 0; k < f.stress.size(); ++k) z_faces_[k] = 0.5 * (f.z[k] + f.z[k + 1]);
+      stress_sum_.assign(f.stress.size(), 0.0);
+      top_stress_ = f.top_stress;
+      z_nodes_ = f.z;
+    } else {  // bins over the box's height
+      const double lz = s.box.length.z();
+      if (!(lz > 0) || !std::isfinite(lz) || !std::isfinite(s.box.lo.z())) return;  // no height to bin
+      const std::size_t n = std::size_t(std::min(std::ceil(lz / kStillBin), 1e6)) + 1;
+      z_nodes_.resize(n);
+      for (std::size_t b = 0; b < n; ++b) z_nodes_[b] = s.box.lo.z() + double(b) * (lz / double(n - 1));
+    }
+    mass_sum_.assign(z_nodes_.size(), 0.0);
+    drag_x_sum_.assign(z_nodes_.size(), 0.0);
+    drag_z_sum_.assign(z_nodes_.size(), 0.0);
     area_ = s.box.length.x() * s.box.length.y();
-  } else if (f.stress.size() != stress_sum_.size() || f.top_stress != top_stress_) {
-    throw std::invalid_argument("the frames' fluid profiles differ in grid or imposed stress: one run at a time");
+  } else if (profile != flowing_ || (profile && (f.stress.size() != stress_sum_.size() || f.top_stress != top_stress_))) {
+    throw std::invalid_argument(
+        "the frames' fluids differ (flowing and at rest, or in grid or imposed stress): one run at a time");
   }
-  for (std::size_t k = 0; k < f.stress.size(); ++k) stress_sum_[k] += f.stress[k];
-  drag_ = drag_ && s.fluid_force.size() == s.size();
-  const double h = z_nodes_[1] - z_nodes_[0];
-  for (std::size_t i = 0; i < s.size(); ++i) {  // nearest node, clamped to the grid
-    const double at = std::round((s.position[i].z() - z_nodes_.front()) / h);
+  if (flowing_)
+    for (std::size_t k = 0; k < f.stress.size(); ++k) stress_sum_[k] += f.stress[k];
+  drag_ = drag_ && drag;
+  const double h = z_nodes_[1 % z_nodes_.size()] - z_nodes_[0];
+  for (std::size_t i = 0; i < s.size(); ++i) {  // free grains (the base holds the glued ones), nearest node
+    if (i < s.fixed.size() && s.fixed[i]) continue;
+    const double at = h > 0 ? std::round((s.position[i].z() - z_nodes_.front()) / h) : 0.0;
     if (!std::isfinite(at)) continue;
     const std::size_t b = std::size_t(std::clamp(at, 0.0, double(z_nodes_.size() - 1)));
     mass_sum_[b] += s.mass[i];
-    if (drag_) drag_z_sum_[b] += s.fluid_force[i].z();
+    if (drag_) drag_x_sum_[b] += s.fluid_force[i].x(), drag_z_sum_[b] += s.fluid_force[i].z();
   }
   double q = 0;
   for (std::size_t i = 0; i < s.size(); ++i) q += s.mass[i] * s.velocity[i].x();
@@ -70,11 +87,12 @@ void TransportAccumulator::add(const Snapshot& s) {
   ++frames_;
 }
 
-TransportMetrics TransportAccumulator::metrics(const Fields& f, double gravity_z, double min_overburden) const {
+TransportMetrics TransportAccumulator::metrics(const Fields& f, double gravity_x, double gravity_z,
+                                               double min_overburden) const {
   TransportMetrics m;
   if (frames_ == 0) return m;
   m.present = true;
-  m.imposed_stress = top_stress_;
+  m.flowing = flowing_;
   const GridSpec& g = f.grid;
   if (!g.gridded[2] || g.gridded[0] || g.gridded[1])
     throw std::invalid_argument("the transport checks need layers: a grid along z alone (--axes z)");
@@ -87,12 +105,22 @@ TransportMetrics TransportAccumulator::metrics(const Fields& f, double gravity_z
       if (load[b] != 0) w += load[b] * 0.5 * std::erfc(-(z_nodes_[b] - z) / (std::sqrt(2.0) * sigma));
     return w / (frames * area_);
   };
-  std::vector<double> wb(n), wv(n);
+  std::vector<double> wb(n), wv(n), sx(n);
   for (std::size_t k = 0; k < n; ++k) {
     const double z = g.center(k).z();
     wb[k] = std::isfinite(gravity_z) ? -gravity_z * above(mass_sum_, z) : TransportMetrics::nan;
     wv[k] = drag_ ? wb[k] - above(drag_z_sum_, z) : TransportMetrics::nan;
+    sx[k] = drag_ && std::isfinite(gravity_x) ? -gravity_x * above(mass_sum_, z) - above(drag_x_sum_, z)
+                                              : TransportMetrics::nan;
   }
+  // The x balance's scale: the imposed stress, or at rest the whole load along x (-inf: every grain)
+  if (flowing_) m.imposed_stress = top_stress_;
+  else if (drag_ && std::isfinite(gravity_x)) {
+    double mass = 0, fx = 0;
+    for (std::size_t b = 0; b < z_nodes_.size(); ++b) mass += mass_sum_[b], fx += drag_x_sum_[b];
+    m.imposed_stress = (-gravity_x * mass - fx) / (frames * area_);
+  }
+  const bool x_balance = std::isfinite(m.imposed_stress) && m.imposed_stress != 0;
   // Layers the glued grains' kernels reach are left out: the bed's base holds them, so the grains'
   // own balance does not close there (measured at rest: P_zz/W = 0.96 at fixed_fraction 0.18).
   constexpr double kGluedShare = 0.01;
@@ -102,10 +130,10 @@ TransportMetrics TransportAccumulator::metrics(const Fields& f, double gravity_z
   m.shear_balance_error = m.weight_balance_error = m.vertical_balance_error = 0;
   for (std::size_t k = 0; k < n; ++k) {
     const double z = g.center(k).z();
-    // tau_f at the layer: linear between the fluid's faces, tau above them, 0 below
+    // tau_f at the layer: linear between the fluid's faces, tau above them, 0 below (0 at rest)
     double tf = 0;
-    if (z >= z_faces_.back()) tf = top_stress_;
-    else if (z > z_faces_.front()) {
+    if (flowing_ && z >= z_faces_.back()) tf = top_stress_;
+    else if (flowing_ && z > z_faces_.front()) {
       const std::size_t j = std::size_t(std::upper_bound(z_faces_.begin(), z_faces_.end(), z) - z_faces_.begin());
       const double a = (z - z_faces_[j - 1]) / (z_faces_[j] - z_faces_[j - 1]);
       tf = ((1 - a) * stress_sum_[j - 1] + a * stress_sum_[j]) / double(frames_);
@@ -114,12 +142,14 @@ TransportMetrics TransportAccumulator::metrics(const Fields& f, double gravity_z
     const double pxz = f.rho[k] > 0 ? p(0, 2) : 0.0, pzz = f.rho[k] > 0 ? p(2, 2) : 0.0;
     m.z.push_back(z);
     m.fluid_stress.push_back(tf);
-    m.shear_balance.push_back((-pxz + tf) / top_stress_);
+    m.shear_balance.push_back(!x_balance ? TransportMetrics::nan
+                              : flowing_ ? (-pxz + tf) / top_stress_
+                                         : 1 + (pxz - sx[k]) / m.imposed_stress);
     m.weight_balance.push_back(wb[k] > 0 ? pzz / wb[k] : TransportMetrics::nan);
     m.vertical_balance.push_back(wv[k] > 0 ? pzz / wv[k] : TransportMetrics::nan);
     if (!(f.fixed_fraction[k] <= kGluedShare) || !(f.rho[k] > 0)) continue;  // glued grains, or no grain at all
     ++m.layers_checked;
-    m.shear_balance_error = std::max(m.shear_balance_error, std::fabs(m.shear_balance.back() - 1));
+    if (x_balance) m.shear_balance_error = std::max(m.shear_balance_error, std::fabs(m.shear_balance.back() - 1));
     if (wb[k] >= min_overburden * wmax) {  // the loaded layers (a ratio of vanishing loads is noise)
       m.weight_balance_error = std::max(m.weight_balance_error, std::fabs(m.weight_balance.back() - 1));
       if (drag_) m.vertical_balance_error = std::max(m.vertical_balance_error, std::fabs(m.vertical_balance.back() - 1));
@@ -127,6 +157,7 @@ TransportMetrics TransportAccumulator::metrics(const Fields& f, double gravity_z
   }
   if (!std::isfinite(gravity_z)) m.weight_balance_error = m.vertical_balance_error = TransportMetrics::nan;
   if (!drag_) m.vertical_balance_error = TransportMetrics::nan;
+  if (!x_balance) m.shear_balance_error = TransportMetrics::nan;
   double sum = 0;
   for (double q : flux_) sum += q;
   m.flux = sum / double(flux_.size());

@@ -1,9 +1,13 @@
 // SPDX-License-Identifier: MIT
-// Sediment transport (paper Table II; physics.md §2): the regime of (s, Ga), and the steady-state
-// checks of a layer-averaged run in a flowing fluid, from the momentum balance of grains + fluid
-// [DERIVED]: in a steady, horizontally uniform flow driven by the stress tau at the top,
+// Sediment transport and gravity flows (paper Table II; physics.md §2): the regime of (s, Ga), and
+// the steady-state checks of a layer-averaged run in a fluid, from the momentum balance of grains +
+// fluid [DERIVED]. In a steady, horizontally uniform flow driven by the stress tau at the top,
 //   -P_xz(z) + tau_f(z) = tau                 (x momentum: the grains' shear stress plus the fluid's)
 //   P_zz(z) = W(z) = sum_{grains above z} (-m g~_z - F_z) / (L_x L_y)   (z momentum)
+// and in a fluid at rest (gravity flows: gravity tilted, g~_x = g~ sin(alpha) along the slope)
+//   P_xz(z) = S(z) = sum_{grains above z} (-m g~_x - F_x) / (L_x L_y)   (x momentum)
+// since the grains above z are held, in x, by the traction P_xz of the grains below (physics.md
+// §2.5: P_xz = integral (rho_p phi g sin(alpha) - f_drag) dz' in magnitude).
 // with P the grains' kinetic + contact stress (compressive positive, so the grains' shear stress is
 // sigma_xz = -P_xz), tau_f the fluid's stress (Snapshot::fluid), g~ = (1 - rho_f/rho_p) g and F_z the
 // vertical drag (Snapshot::fluid_force). The buoyant overburden alone (F_z left out) is what the
@@ -31,9 +35,11 @@ std::string transport_regime(double s, double ga);
 
 struct TransportMetrics {
   static constexpr double nan = std::numeric_limits<double>::quiet_NaN();
-  bool present = false;            // the frames carried a fluid profile
-  double imposed_stress = nan;     // tau
-  // per layer: (-P_xz + tau_f)/tau, P_zz over the buoyant overburden, P_zz over W (with the drag)
+  bool present = false;            // the frames carried a fluid (its drag on the grains)
+  bool flowing = false;            // ... and a flowing fluid's profile (sediment transport)
+  double imposed_stress = nan;     // tau (flowing), or S_0 = S(-inf), the grains' whole load along x (at rest)
+  // per layer: the x balance, (-P_xz + tau_f)/tau (flowing) or 1 + (P_xz - S)/S_0 (at rest); P_zz over
+  // the buoyant overburden; P_zz over W (with the drag)
   std::vector<double> z, shear_balance, weight_balance, vertical_balance;
   std::vector<double> fluid_stress;  // tau_f averaged over the frames, at the layers
   // Largest |balance - 1| over the checked layers: free of glued grains (fixed_fraction <= 0.01) and,
@@ -53,14 +59,19 @@ class TransportAccumulator {
   void add(const Snapshot& s);
   bool present() const { return frames_ > 0; }
   // The checks, from the fields averaged over the same frames. `gravity_z` is g~_z (the buoyant
-  // gravity's bed-normal component, negative downwards); NaN skips the weight balance.
-  TransportMetrics metrics(const Fields& f, double gravity_z, double min_overburden = 0.05) const;
+  // gravity's bed-normal component, negative downwards); NaN skips the weight balance. `gravity_x`
+  // is g~_x (along the slope), which a fluid at rest needs for its x balance (NaN skips it).
+  TransportMetrics metrics(const Fields& f, double gravity_x, double gravity_z, double min_overburden = 0.05) const;
+  // The overburden's bins in a fluid at rest (a flowing fluid bins on its own grid's nodes).
+  static constexpr double kStillBin = 0.1;
 
  private:
   std::vector<double> z_faces_, stress_sum_;
-  std::vector<double> z_nodes_, mass_sum_, drag_z_sum_;  // per fluid node: the grains' mass and vertical drag
+  // per fluid node (or kStillBin bin at rest): the grains' mass and drag
+  std::vector<double> z_nodes_, mass_sum_, drag_x_sum_, drag_z_sum_;
   double top_stress_ = 0, area_ = 0;
-  bool drag_ = true;  // every frame carried the drag
+  bool flowing_ = false;  // the first frame carried a flowing fluid's profile
+  bool drag_ = true;      // every frame carried the drag
   std::size_t frames_ = 0;
   std::vector<double> flux_;
 };

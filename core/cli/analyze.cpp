@@ -26,6 +26,14 @@ CLI::App* add_analyze_command(CLI::App& app, AnalyzeCommand& c) {
   a->add_option("--width", o.width, "kernel standard deviation, one value or one per axis x y z (default: d)")
       ->delimiter(',');
   a->add_option("--spacing", o.spacing, "cell size, one value or one per axis (default: width / 2)")->delimiter(',');
+  a->add_flag("--variable-layers", o.variable_layers,
+              "layers along z of variable thickness, each holding the same solid (physics.md 2.6; --axes z)");
+  a->add_option("--layer-solid", o.layer_rule.solid, "variable layers: integral of phi dz per layer, in d")
+      ->check(CLI::PositiveNumber)->capture_default_str();
+  a->add_option("--layer-min", o.layer_rule.min, "variable layers: thinnest layer, in d")
+      ->check(CLI::PositiveNumber)->capture_default_str();
+  a->add_option("--layer-max", o.layer_rule.max, "variable layers: thickest layer, in d")
+      ->check(CLI::PositiveNumber)->capture_default_str();
   a->add_option("--lo", o.lo, "region lower corner x,y,z (default: the box)")->delimiter(',')->expected(3);
   a->add_option("--hi", o.hi, "region upper corner x,y,z (default: the box)")->delimiter(',')->expected(3);
   a->add_option("--cutoff", o.cutoff, "kernel cut-off in widths")->capture_default_str()->check(CLI::PositiveNumber);
@@ -57,7 +65,10 @@ CLI::App* add_analyze_command(CLI::App& app, AnalyzeCommand& c) {
                                   "the profiles across the flowing layer (use with --axes xz)")
       ->expected(3);
   a->add_option("--buoyant-gravity-z", o.buoyant_gravity_z,
-                "g~_z = g_z (1 - rho_f/rho_p), for the overburden check of a run in a flowing fluid (default: no check)");
+                "g~_z = g_z (1 - rho_f/rho_p), for the overburden check of a run in a fluid (default: no check)");
+  a->add_option("--buoyant-gravity-x", o.buoyant_gravity_x,
+                "g~_x = g_x (1 - rho_f/rho_p) along a slope, for the x balance of a gravity flow in a fluid at rest "
+                "(default: no check)");
   a->add_flag("--no-progress", c.no_progress, "no progress line even on a terminal");
   return a;
 }
@@ -122,10 +133,15 @@ int cmd_analyze(AnalyzeCommand& c) {
   }
   if (r.transport.present) {
     const TransportMetrics& t = r.transport;
-    fmt::print("transport: tau = {:.4g}; over {} layers -P_xz + tau_f = tau within {}, P_zz = buoyant overburden "
-               "within {} (with the vertical drag: {}); flux {} (second half against first: {} sigma)\n",
-               t.imposed_stress, t.layers_checked, num(t.shear_balance_error), num(t.weight_balance_error),
-               num(t.vertical_balance_error), num(t.flux), num(t.flux_drift_sigma));
+    if (t.flowing)
+      fmt::print("transport: tau = {:.4g}; over {} layers -P_xz + tau_f = tau within {}, ", t.imposed_stress,
+                 t.layers_checked, num(t.shear_balance_error));
+    else
+      fmt::print("fluid at rest: load along x S_0 = {}; over {} layers P_xz = the load above (gravity + drag) within {} "
+                 "of S_0, ", num(t.imposed_stress), t.layers_checked, num(t.shear_balance_error));
+    fmt::print("P_zz = buoyant overburden within {} (with the vertical drag: {}); flux {} (second half against "
+               "first: {} sigma)\n", num(t.weight_balance_error), num(t.vertical_balance_error), num(t.flux),
+               num(t.flux_drift_sigma));
   }
   for (const std::string& w : r.warnings) fmt::print("warning: {}\n", w);
   fmt::print("wrote {0}/fields.h5 and {0}/summary.json in {1:.3g} s\n", c.output, r.wall_seconds);

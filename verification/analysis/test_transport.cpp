@@ -9,6 +9,7 @@
 #include "core/analysis/analyze.hpp"
 #include "core/analysis/transport.hpp"
 #include "core/integrate/run.hpp"
+#include "core/scene/build.hpp"
 #include "core/scene/scene.hpp"
 #include "verification/support/scratch_dir.hpp"
 
@@ -41,11 +42,11 @@ TEST(Transport, TheClassifierReproducesTableIIForEveryRowOfTableS1) {
   EXPECT_THROW(transport_regime(1.0, 5.0), std::invalid_argument);
 }
 
-TEST(Transport, ABedAtRestCarriesItsBuoyantWeightLayerByLayer) {
-  // 190 grains settled on a glued base in a fluid at rest (s = 2.65, Ga = 5; the flow would start
-  // only at t = 1000): frames carry the fluid profile, so the analysis runs its balance checks.
+// 190 grains on a glued base, run to t = 70 under `forces` and analysed over layers of width 0.5
+// from t = 50 (settled: before t = 45 the surface grains still sink), with the scene's gravity.
+AnalyzeOptions settle_bed(const std::string& forces, const test::ScratchDir& dir, Scene& sc) {
   const std::string text = R"(
-scene: bed-at-rest
+scene: bed
 dimension: 2
 domain: {size: [20, 30], periodic: [x]}
 particles: {shape: sphere, count: 190, diameter: {mean: 1.0, spread: 0.2}, seed: 5,
@@ -54,24 +55,34 @@ contact:
   normal: {law: linear, stiffness: 2618, restitution: 0.9}
   tangential: {law: history, friction: 0.5}
 walls: [{type: glued, side: bottom, thickness: 1.5}]
-forces: [{gravity: [0, -1]}, {fluid: {density: 0.37736, viscosity: 0.096946, flow: {shields: 0.8, from: 1000}}}]
+forces: )" + forces + R"(
 time: {dt_over_tc: 0.02, duration: 70}
 output: {every: 1.0, contacts: true}
 )";
-  test::ScratchDir dir;
-  Scene sc = load_scene_text(text, "bed");
+  sc = load_scene_text(text, "bed");
   RunOptions ro;
   ro.progress = false;
   ro.output_file = dir.file("bed.h5");
   run_scene(sc, ro);
   AnalyzeOptions o;
   o.inputs = {{ro.output_file, ""}};
-  o.t_from = 50;  // settled: before t = 45 the surface grains still sink
+  o.t_from = 50;
   o.width = {0.5};
   complete_from_scene(o, sc);
+  return o;
+}
+
+TEST(Transport, ABedAtRestCarriesItsBuoyantWeightLayerByLayer) {
+  // In a fluid at rest (s = 2.65, Ga = 5; the flow would start only at t = 1000): frames carry the
+  // fluid profile, so the analysis runs its balance checks.
+  test::ScratchDir dir;
+  Scene sc;
+  const AnalyzeOptions o = settle_bed(
+      "[{gravity: [0, -1]}, {fluid: {density: 0.37736, viscosity: 0.096946, flow: {shields: 0.8, from: 1000}}}]", dir, sc);
   EXPECT_NEAR(o.buoyant_gravity_z, -(1 - 0.37736), 1e-12);  // g~ = (1 - rho_f/rho_p) g
   const AnalyzeResult r = analyze(o);
   ASSERT_TRUE(r.transport.present);
+  EXPECT_TRUE(r.transport.flowing);
   EXPECT_GT(r.transport.layers_checked, 10u);
   // At rest the coarse-grained balance is exact but for the kernel's truncation at 3 widths and the
   // overburden's binning on the fluid's 0.1 d nodes (about h^2 / (24 sigma^2) = 2e-3): measured
@@ -83,6 +94,39 @@ output: {every: 1.0, contacts: true}
   AnalyzeOptions dry = o;
   dry.buoyant_gravity_z = -1.0;
   EXPECT_GT(analyze(dry).transport.weight_balance_error, 0.3);
+}
+
+TEST(Transport, ABedAtRestOnASlopeInAirCarriesItsLoadAlongTheSlope) {
+  // Gravity tilted by 10 degrees (tan = 0.18, well below the bed's friction) in air at rest
+  // (s = 2000, Ga = 5): no flowing fluid, so the x balance is the gravity flows' one,
+  // P_xz(z) = S(z) = sum_above (-m g~_x - F_x) / (L_x L_y), with S_0 = S(-inf).
+  test::ScratchDir dir;
+  Scene sc;
+  const AnalyzeOptions o =
+      settle_bed("[{gravity: [0.173648, -0.984808]}, {fluid: {density: 0.0005, viscosity: 0.0044710}}]", dir, sc);
+  EXPECT_NEAR(o.buoyant_gravity_x, 0.173648 * (1 - 0.0005), 1e-12);
+  const AnalyzeResult r = analyze(o);
+  ASSERT_TRUE(r.transport.present);
+  EXPECT_FALSE(r.transport.flowing);
+  EXPECT_GT(r.transport.layers_checked, 10u);
+  // S_0 is the free grains' weight along the slope per area (the drag is 0 at rest; the glued base
+  // carries its own): the sum over the free grains, but for the drag on the grains' residual
+  // jiggle (measured 3e-6 of the load; bounded at 1e-4).
+  const System sys = build_system(sc);
+  double free_mass = 0;
+  for (std::size_t i = 0; i < sys.particles.size(); ++i)
+    if (sys.particles.is_free(i)) free_mass += sys.particles.mass[i];
+  const double load = o.buoyant_gravity_x * free_mass / 20;
+  EXPECT_NEAR(r.transport.imposed_stress, -load, 1e-4 * load);
+  // The same bound as the bed at rest above, for the same reasons (kernel truncation, the
+  // overburden's 0.1 d bins); the x load is the z load times tan(alpha), so the same relative error.
+  EXPECT_LT(r.transport.shear_balance_error, 0.02);
+  EXPECT_LT(r.transport.weight_balance_error, 0.02);
+  EXPECT_NEAR(r.transport.flux, 0.0, 1e-2);
+  // the test can fail: a slope twice as steep in the analysis puts a load along x the bed does not carry
+  AnalyzeOptions steep = o;
+  steep.buoyant_gravity_x *= 2;
+  EXPECT_GT(analyze(steep).transport.shear_balance_error, 0.3);
 }
 
 }  // namespace
