@@ -6,8 +6,10 @@
 # Spheres move in x-z and turn about y (dimension 2, shape sphere: sphere masses and inertia in a
 # slab one mean diameter thick), diameters uniform in [0.8, 1.2] d (physics.md §2.5 CHOICE);
 # linear contacts k = 5000 m g / d = 2618 (m = pi/6), e = 0.9, mu_c = 0.5 (the paper's).
-# The bed: a glued base 1.5 d thick (random sequential addition), 390 grains started on a lattice
-# above it settle under buoyancy and drag in the fluid at rest, then the fluid flows from t = 15.
+# The bed: a glued base of two rows on a lattice (walls[0].packing: lattice: no opening wider than
+# 0.41 d; a random base 1.5 d thick had openings a grain fell through, at t = 300 of seed 11), 390
+# grains started on a lattice above it settle under buoyancy and drag in the fluid at rest, then
+# the fluid flows from t = 15.
 # The fluid (core/fluid/rans1d.hpp): van Driest mixing length, the Shields stress at the top of a
 # 30 d grid (u = 0 at the bottom, inside the glued base), a fluid step every 20 DEM steps. The box
 # top is open: the grains stay well below it (the bedload layer is a few d thick).
@@ -16,11 +18,11 @@ units: {length: d, density: rho_p, acceleration: g}
 dimension: 2
 domain: {size: [40, 30], periodic: [x]}
 particles: {shape: sphere, count: 390, diameter: {mean: 1.0, spread: 0.2}, seed: 11,
-            packing: {method: lattice, region: {lo: [0, 1.6], hi: [40, 17]}}}
+            packing: {method: lattice, region: {lo: [0, 2.6], hi: [40, 18]}}}
 contact:
   normal: {law: linear, stiffness: 2618, restitution: 0.9}
   tangential: {law: history, friction: 0.5}
-walls: [{type: glued, name: base, side: bottom, thickness: 1.5}]
+walls: [{type: glued, name: base, side: bottom, thickness: 2.5, packing: lattice}]
 forces:
   - {gravity: [0, -1]}
   - {fluid: {density: 0.37736, viscosity: 0.096946,
