@@ -27,7 +27,7 @@ walls: [{type: glued, name: base, side: bottom, thickness: 2.5, packing: lattice
 forces:
   - {gravity: [0.80902, -0.58779]}
   - {fluid: {density: 0.0005, viscosity: 0.0044710}}
-time: {dt_over_tc: 0.02, duration: 1000}
+time: {dt_over_tc: 0.02, duration: 600}
 output: {every: 2.0, contacts: true}
 # The paper's soft k = 5000 m g/d meets collisions at several sqrt(g d) here: a grain hitting the
 # glued base at 7 sqrt(g d) overlaps by 0.2 r (delta = v sqrt(m/k)), and seed 11 passed 0.2 r at
