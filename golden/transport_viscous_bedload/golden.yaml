@@ -7,5 +7,6 @@ description: >-
   steady-state momentum balance (-P_xz + tau_f = tau, P_zz = the overburden) with the flux.
 sizes:
   ci: {scene: scene_ci.yaml, seeds: [11, 12, 13]}
+  paper: {scene: scene_paper.yaml, seeds: [11]}
 # From t = 200: the flux is steady from about t = 220 (it grows from 0.3 at t = 30 to 1.5).
 analysis: {from: 200, axes: z, width: 0.5, blocks: 10, resamples: 200}
