@@ -8,5 +8,6 @@ description: >-
   overburden) with the flux.
 sizes:
   ci: {scene: scene_ci.yaml, seeds: [11, 12, 13]}
+  paper: {scene: scene_paper.yaml, seeds: [11]}
 # From t = 100: the flux reaches its level (0.7-0.9, fluctuating) by t = 40.
 analysis: {from: 100, axes: z, width: 0.5, blocks: 10, resamples: 200}
