@@ -131,9 +131,8 @@ void CoarseGrainer::add_grain(const Vec3& x0, const Vec3& v0, double mass, doubl
     const double cut = kernel_[a].support();
     const int c0 = std::max(0, g.cell_of(a, xa - cut)), c1 = std::min(g.cells[a] - 1, g.cell_of(a, xa + cut));
     for (int c = c0; c <= c1; ++c) {
-      const double a0 = g.edge(a, c), a1 = g.uniform(a) ? a0 + g.spacing(a) : g.edge(a, c + 1);
-      const double w = kernel_[a].cell_weight(a0, a1, xa);
-      if (w > 0) out.push_back({c, w, xa - (g.uniform(a) ? a0 + 0.5 * g.spacing(a) : 0.5 * (a0 + a1))});
+      const double w = kernel_[a].cell_weight(g.edge(a, c), g.upper(a, c), xa);
+      if (w > 0) out.push_back({c, w, xa - g.middle(a, c)});
     }
   };
   const Images iz = g.gridded[2] ? images(s.box.periodic[2], x0.z(), x0.z(), g.lo.z(), g.hi.z(),
@@ -192,7 +191,7 @@ void CoarseGrainer::add_contact(const Vec3& xi, const Vec3& branch, const Vec3& 
     const double lo = std::min(x0, x0 - dx), hi = std::max(x0, x0 - dx);
     const int c0 = std::max(0, g.cell_of(a, lo - cut)), c1 = std::min(g.cells[a] - 1, g.cell_of(a, hi + cut));
     for (int c = c0; c <= c1; ++c) {
-      const double a0 = g.edge(a, c), a1 = g.uniform(a) ? a0 + g.spacing(a) : g.edge(a, c + 1);
+      const double a0 = g.edge(a, c), a1 = g.upper(a, c);
       const double w = dx == 0.0 ? kernel_[a].cell_weight(a0, a1, x0) : kernel_[a].segment_weight(a0, a1, x0, dx);
       if (w > 0) out.push_back({c, w});
     }

@@ -43,7 +43,7 @@ double derivative(const std::vector<double>& T, const GridSpec& g, std::size_t k
   // wrapped neighbour lies one span beyond)
   const auto centre = [&](int c) {
     const int w = (c % n + n) % n;
-    return 0.5 * (g.edge(a, w) + g.edge(a, w + 1)) + double((c - w) / n) * (g.hi[a] - g.lo[a]);
+    return g.middle(a, w) + double((c - w) / n) * (g.hi[a] - g.lo[a]);
   };
   const double zm = centre(i[a] - 1), z0 = centre(i[a]), zp = centre(i[a] + 1);
   if (hm && hp) return (tp - tm) / (zp - zm);

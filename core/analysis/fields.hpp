@@ -40,6 +40,9 @@ struct GridSpec {
   double spacing(int a) const { return (hi[a] - lo[a]) / cells[a]; }  // of a uniform axis
   // Lower edge of cell c along axis a (c = cells[a]: the upper edge of the last).
   double edge(int a, int c) const { return uniform(a) ? lo[a] + c * spacing(a) : z_edges[std::size_t(c)]; }
+  // Upper edge and middle of cell c along a (on a uniform axis lower edge + spacing, as always)
+  double upper(int a, int c) const { return uniform(a) ? edge(a, c) + spacing(a) : z_edges[std::size_t(c) + 1]; }
+  double middle(int a, int c) const { return uniform(a) ? edge(a, c) + 0.5 * spacing(a) : 0.5 * (edge(a, c) + upper(a, c)); }
   // The cell holding coordinate x along a (floor; may be -1 or cells[a] and beyond outside).
   int cell_of(int a, double x) const {
     if (uniform(a)) return int(std::floor((x - lo[a]) / spacing(a)));

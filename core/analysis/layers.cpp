@@ -62,7 +62,6 @@ std::vector<double> SolidProfile::edges(const LayerRule& rule, double d) const {
     if (e.size() > 1 && hi_ - e.back() < thin) e.back() = hi_;
     else e.push_back(hi_);
   }
-  e.back() = hi_;
   return e;
 }
 

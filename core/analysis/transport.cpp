@@ -72,10 +72,10 @@ void TransportAccumulator::add(const Snapshot& s) {
   if (flowing_)
     for (std::size_t k = 0; k < f.stress.size(); ++k) stress_sum_[k] += f.stress[k];
   drag_ = drag_ && drag;
-  const double h = z_nodes_[1 % z_nodes_.size()] - z_nodes_[0];
+  const double h = z_nodes_[1] - z_nodes_[0];  // a grid of at least two nodes, either way
   for (std::size_t i = 0; i < s.size(); ++i) {  // free grains (the base holds the glued ones), nearest node
     if (i < s.fixed.size() && s.fixed[i]) continue;
-    const double at = h > 0 ? std::round((s.position[i].z() - z_nodes_.front()) / h) : 0.0;
+    const double at = std::round((s.position[i].z() - z_nodes_.front()) / h);
     if (!std::isfinite(at)) continue;
     const std::size_t b = std::size_t(std::clamp(at, 0.0, double(z_nodes_.size() - 1)));
     mass_sum_[b] += s.mass[i];
