@@ -114,6 +114,12 @@ std::vector<double> draw_radii(const GeneratedParticles& g, std::size_t n, Rando
   return r;
 }
 
+// Large-first helps sequential addition only; a lattice must not grade sizes: shuffle for it.
+void ungrade(std::vector<double>& r, Random& rng) {
+  for (std::size_t k = r.size(); k > 1; --k)
+    std::swap(r[k - 1], r[static_cast<std::size_t>(rng.uniform() * static_cast<double>(k))]);
+}
+
 void add_particles(const Scene& sc, System& s) {
   const ParticleSpec& ps = sc.particles;
   Particles& p = s.particles;
@@ -155,6 +161,7 @@ void add_particles(const Scene& sc, System& s) {
                                    "limits.max_particles = {}", sc.source, w.name, pool_d, sc.max_particles));
     const std::size_t pool = static_cast<std::size_t>(pool_d);
     req.radii = draw_radii(*ps.generate, pool, rng);
+    if (w.packing == "lattice") ungrade(req.radii, rng);  // else the rows take the pool's largest
     std::vector<double> radii;
     std::vector<Vec3> xs;
     try {
@@ -198,9 +205,7 @@ void add_particles(const Scene& sc, System& s) {
         if (!(w.distance(x) >= r)) return false;
       return true;
     };
-  if (g.method == "lattice")  // large-first helps sequential addition only; a lattice must not grade sizes
-    for (std::size_t k = req.radii.size(); k > 1; --k)
-      std::swap(req.radii[k - 1], req.radii[static_cast<std::size_t>(rng.uniform() * static_cast<double>(k))]);
+  if (g.method == "lattice") ungrade(req.radii, rng);
   std::vector<Vec3> xs;
   try {
     xs = place_particles(s.box, req, rng, obstacles, obstacle_r);

@@ -30,7 +30,7 @@ forces:
 time: {dt_over_tc: 0.02, duration: 600}
 output: {every: 2.0, contacts: true}
 # The paper's soft k = 5000 m g/d meets collisions at several sqrt(g d) here: a grain hitting the
-# glued base at 7 sqrt(g d) overlaps by 0.2 r (delta = v sqrt(m/k)), and seed 11 passed 0.2 r at
+# glued base at 7 sqrt(g d) overlaps by 0.2 r (delta = v sqrt(m/k)), and seed 11 on a first base passed 0.2 r at
 # t = 85. The linear law's contact time does not depend on the overlap, so each contact stays
 # resolved (dt/t_c = 0.02): the guard is raised to 0.35, not the stiffness changed from the paper's.
 stability: {max_overlap_fraction: 0.35}

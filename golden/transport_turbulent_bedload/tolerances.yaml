@@ -1,49 +1,49 @@
-# Tolerances of transport_turbulent_bedload (ci size), written by `demcheck golden regen` on 2026-12-21T09:02:07Z; edit the reasons freely, regen keeps this file.
+# Tolerances of transport_turbulent_bedload (ci size), written by `demcheck golden regen` on 2026-12-21T10:48:38Z; edit the reasons freely, regen keeps this file.
 c_mu:
-  abs: 0.017929510156531676
+  abs: 0.019050336706161693
   rel: 0.01
-  reason: "4 sigma of the spread over seeds 11, 12, 13 (sigma = 0.00448), at least 0.01 absolute and 0.01 of the reference: another seed, compiler or machine is another sample of the same statistics"
+  reason: "4 sigma of the spread over seeds 11, 12, 13 (sigma = 0.00476), at least 0.01 absolute and 0.01 of the reference: another seed, compiler or machine is another sample of the same statistics"
 flux:
-  abs: 0.29143960970554528
+  abs: 0.16058815815829935
   rel: 0.01
-  reason: "4 sigma of the spread over seeds 11, 12, 13 (sigma = 0.0729), at least 0 absolute and 0.01 of the reference: another seed, compiler or machine is another sample of the same statistics"
+  reason: "4 sigma of the spread over seeds 11, 12, 13 (sigma = 0.0401), at least 0 absolute and 0.01 of the reference: another seed, compiler or machine is another sample of the same statistics"
 i_mean:
-  abs: 0.10284179798873075
+  abs: 0.0642678880228119
   rel: 0.01
-  reason: "4 sigma of the spread over seeds 11, 12, 13 (sigma = 0.0257), at least 0 absolute and 0.01 of the reference: another seed, compiler or machine is another sample of the same statistics"
+  reason: "4 sigma of the spread over seeds 11, 12, 13 (sigma = 0.0161), at least 0 absolute and 0.01 of the reference: another seed, compiler or machine is another sample of the same statistics"
 mu_mean:
-  abs: 0.046281166601454107
+  abs: 0.015859267770001698
   rel: 0.01
-  reason: "4 sigma of the spread over seeds 11, 12, 13 (sigma = 0.0116), at least 0.005 absolute and 0.01 of the reference: another seed, compiler or machine is another sample of the same statistics"
+  reason: "4 sigma of the spread over seeds 11, 12, 13 (sigma = 0.00396), at least 0.005 absolute and 0.01 of the reference: another seed, compiler or machine is another sample of the same statistics"
 n_closed:
-  abs: 4
+  abs: 0
   rel: 0.01
-  reason: "4 sigma of the spread over seeds 11, 12, 13 (sigma = 1), at least 0 absolute and 0.01 of the reference: another seed, compiler or machine is another sample of the same statistics"
+  reason: "4 sigma of the spread over seeds 11, 12, 13 (sigma = 0), at least 0 absolute and 0.01 of the reference: another seed, compiler or machine is another sample of the same statistics"
 n_valid:
-  abs: 2.3094010767585034
+  abs: 2.3094010767585029
   rel: 0.01
   reason: "4 sigma of the spread over seeds 11, 12, 13 (sigma = 0.577), at least 0 absolute and 0.01 of the reference: another seed, compiler or machine is another sample of the same statistics"
 pe_mean:
-  abs: 0.13546993433997051
+  abs: 0.053533321155865156
   rel: 0.01
-  reason: "4 sigma of the spread over seeds 11, 12, 13 (sigma = 0.0339), at least 0 absolute and 0.01 of the reference: another seed, compiler or machine is another sample of the same statistics"
+  reason: "4 sigma of the spread over seeds 11, 12, 13 (sigma = 0.0134), at least 0 absolute and 0.01 of the reference: another seed, compiler or machine is another sample of the same statistics"
 phi_mean:
-  abs: 0.0077065250641636385
+  abs: 0.0051745026181106218
   rel: 0.01
-  reason: "4 sigma of the spread over seeds 11, 12, 13 (sigma = 0.00193), at least 0.003 absolute and 0.01 of the reference: another seed, compiler or machine is another sample of the same statistics"
+  reason: "4 sigma of the spread over seeds 11, 12, 13 (sigma = 0.00129), at least 0.003 absolute and 0.01 of the reference: another seed, compiler or machine is another sample of the same statistics"
 pzz_mean:
-  abs: 0.14092093184076809
+  abs: 0.04363358389004432
   rel: 0.01
-  reason: "4 sigma of the spread over seeds 11, 12, 13 (sigma = 0.0352), at least 0 absolute and 0.01 of the reference: another seed, compiler or machine is another sample of the same statistics"
+  reason: "4 sigma of the spread over seeds 11, 12, 13 (sigma = 0.0109), at least 0 absolute and 0.01 of the reference: another seed, compiler or machine is another sample of the same statistics"
 shear_balance_error:
-  abs: 0.014439962289494573
+  abs: 0.047166443973083741
   rel: 0.01
-  reason: "4 sigma of the spread over seeds 11, 12, 13 (sigma = 0.00361), at least 0 absolute and 0.01 of the reference: another seed, compiler or machine is another sample of the same statistics"
+  reason: "4 sigma of the spread over seeds 11, 12, 13 (sigma = 0.0118), at least 0 absolute and 0.01 of the reference: another seed, compiler or machine is another sample of the same statistics"
 vertical_balance_error:
-  abs: 0.089452619543482575
+  abs: 0.15598104866758578
   rel: 0.01
-  reason: "4 sigma of the spread over seeds 11, 12, 13 (sigma = 0.0224), at least 0 absolute and 0.01 of the reference: another seed, compiler or machine is another sample of the same statistics"
+  reason: "4 sigma of the spread over seeds 11, 12, 13 (sigma = 0.039), at least 0 absolute and 0.01 of the reference: another seed, compiler or machine is another sample of the same statistics"
 weight_balance_error:
-  abs: 0.07099877873917243
+  abs: 0.17712476620773643
   rel: 0.01
-  reason: "4 sigma of the spread over seeds 11, 12, 13 (sigma = 0.0177), at least 0 absolute and 0.01 of the reference: another seed, compiler or machine is another sample of the same statistics"
+  reason: "4 sigma of the spread over seeds 11, 12, 13 (sigma = 0.0443), at least 0 absolute and 0.01 of the reference: another seed, compiler or machine is another sample of the same statistics"

@@ -1,49 +1,49 @@
-# Tolerances of transport_viscous_bedload (ci size), written by `demcheck golden regen` on 2026-12-21T08:53:21Z; edit the reasons freely, regen keeps this file.
+# Tolerances of transport_viscous_bedload (ci size), written by `demcheck golden regen` on 2026-12-21T10:46:40Z; edit the reasons freely, regen keeps this file.
 c_mu:
-  abs: 0.023228880791871152
+  abs: 0.066363787686081657
   rel: 0.01
-  reason: "4 sigma of the spread over seeds 11, 12, 13 (sigma = 0.00581), at least 0.01 absolute and 0.01 of the reference: another seed, compiler or machine is another sample of the same statistics"
+  reason: "4 sigma of the spread over seeds 11, 12, 13 (sigma = 0.0166), at least 0.01 absolute and 0.01 of the reference: another seed, compiler or machine is another sample of the same statistics"
 flux:
-  abs: 0.13436925720680004
+  abs: 0.063619078351354635
   rel: 0.01
-  reason: "4 sigma of the spread over seeds 11, 12, 13 (sigma = 0.0336), at least 0 absolute and 0.01 of the reference: another seed, compiler or machine is another sample of the same statistics"
+  reason: "4 sigma of the spread over seeds 11, 12, 13 (sigma = 0.0159), at least 0 absolute and 0.01 of the reference: another seed, compiler or machine is another sample of the same statistics"
 i_mean:
-  abs: 0.082635288980618268
+  abs: 0.10794267056703606
   rel: 0.01
-  reason: "4 sigma of the spread over seeds 11, 12, 13 (sigma = 0.0207), at least 0 absolute and 0.01 of the reference: another seed, compiler or machine is another sample of the same statistics"
+  reason: "4 sigma of the spread over seeds 11, 12, 13 (sigma = 0.027), at least 0 absolute and 0.01 of the reference: another seed, compiler or machine is another sample of the same statistics"
 mu_mean:
-  abs: 0.029100505666394778
+  abs: 0.049379705838629058
   rel: 0.01
-  reason: "4 sigma of the spread over seeds 11, 12, 13 (sigma = 0.00728), at least 0.005 absolute and 0.01 of the reference: another seed, compiler or machine is another sample of the same statistics"
+  reason: "4 sigma of the spread over seeds 11, 12, 13 (sigma = 0.0123), at least 0.005 absolute and 0.01 of the reference: another seed, compiler or machine is another sample of the same statistics"
 n_closed:
   abs: 2.3094010767585034
   rel: 0.01
   reason: "4 sigma of the spread over seeds 11, 12, 13 (sigma = 0.577), at least 0 absolute and 0.01 of the reference: another seed, compiler or machine is another sample of the same statistics"
 n_valid:
-  abs: 0
+  abs: 2.3094010767585034
   rel: 0.01
-  reason: "4 sigma of the spread over seeds 11, 12, 13 (sigma = 0), at least 0 absolute and 0.01 of the reference: another seed, compiler or machine is another sample of the same statistics"
+  reason: "4 sigma of the spread over seeds 11, 12, 13 (sigma = 0.577), at least 0 absolute and 0.01 of the reference: another seed, compiler or machine is another sample of the same statistics"
 pe_mean:
-  abs: 0.046651058570126067
+  abs: 0.046017087987840488
   rel: 0.01
-  reason: "4 sigma of the spread over seeds 11, 12, 13 (sigma = 0.0117), at least 0 absolute and 0.01 of the reference: another seed, compiler or machine is another sample of the same statistics"
+  reason: "4 sigma of the spread over seeds 11, 12, 13 (sigma = 0.0115), at least 0 absolute and 0.01 of the reference: another seed, compiler or machine is another sample of the same statistics"
 phi_mean:
-  abs: 0.011357322930824035
+  abs: 0.017711574837514975
   rel: 0.01
-  reason: "4 sigma of the spread over seeds 11, 12, 13 (sigma = 0.00284), at least 0.003 absolute and 0.01 of the reference: another seed, compiler or machine is another sample of the same statistics"
+  reason: "4 sigma of the spread over seeds 11, 12, 13 (sigma = 0.00443), at least 0.003 absolute and 0.01 of the reference: another seed, compiler or machine is another sample of the same statistics"
 pzz_mean:
-  abs: 0.18657827536391858
+  abs: 0.084654630805405306
   rel: 0.01
-  reason: "4 sigma of the spread over seeds 11, 12, 13 (sigma = 0.0466), at least 0 absolute and 0.01 of the reference: another seed, compiler or machine is another sample of the same statistics"
+  reason: "4 sigma of the spread over seeds 11, 12, 13 (sigma = 0.0212), at least 0 absolute and 0.01 of the reference: another seed, compiler or machine is another sample of the same statistics"
 shear_balance_error:
-  abs: 0.072667188710079503
+  abs: 0.055241706905713978
   rel: 0.01
-  reason: "4 sigma of the spread over seeds 11, 12, 13 (sigma = 0.0182), at least 0 absolute and 0.01 of the reference: another seed, compiler or machine is another sample of the same statistics"
+  reason: "4 sigma of the spread over seeds 11, 12, 13 (sigma = 0.0138), at least 0 absolute and 0.01 of the reference: another seed, compiler or machine is another sample of the same statistics"
 vertical_balance_error:
-  abs: 0.016031360563622338
+  abs: 0.16294675226595112
   rel: 0.01
-  reason: "4 sigma of the spread over seeds 11, 12, 13 (sigma = 0.00401), at least 0 absolute and 0.01 of the reference: another seed, compiler or machine is another sample of the same statistics"
+  reason: "4 sigma of the spread over seeds 11, 12, 13 (sigma = 0.0407), at least 0 absolute and 0.01 of the reference: another seed, compiler or machine is another sample of the same statistics"
 weight_balance_error:
-  abs: 0.093345334125260832
+  abs: 0.098729771749998418
   rel: 0.01
-  reason: "4 sigma of the spread over seeds 11, 12, 13 (sigma = 0.0233), at least 0 absolute and 0.01 of the reference: another seed, compiler or machine is another sample of the same statistics"
+  reason: "4 sigma of the spread over seeds 11, 12, 13 (sigma = 0.0247), at least 0 absolute and 0.01 of the reference: another seed, compiler or machine is another sample of the same statistics"

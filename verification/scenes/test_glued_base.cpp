@@ -40,7 +40,7 @@ double widest_opening(const System& s) {
   std::sort(shadows.begin(), shadows.end());
   double widest = 0, reach = shadows.front().second;
   for (const auto& [a, b] : shadows) {
-    if (a > reach && a < shadows.front().first + lx) widest = std::max(widest, a - reach);
+    if (a > reach && a <= shadows.front().first + lx) widest = std::max(widest, a - reach);  // the seam too
     reach = std::max(reach, b);
   }
   return widest;
@@ -63,6 +63,13 @@ TEST(GluedBase, ALatticeBaseLeavesNoOpeningAGrainCanPass) {
   const double opening = widest_opening(s), dmin = smallest_free_diameter(s);
   EXPECT_LT(opening, 0.42);
   EXPECT_LT(opening, 0.6 * dmin) << "opening " << opening << ", smallest grain " << dmin;
+  // The rows are not graded: their grains span the size distribution (d in [0.8, 1.2]), not only
+  // the pool's largest (a first version took those, 1.13-1.2 d: a smooth, ordering base).
+  double rmin = 1e9, rmax = 0;
+  for (std::size_t i = 0; i < s.particles.size(); ++i)
+    if (!s.particles.is_free(i)) rmin = std::min(rmin, s.particles.radius[i]), rmax = std::max(rmax, s.particles.radius[i]);
+  EXPECT_LT(rmin, 0.45);
+  EXPECT_GT(rmax, 0.55);
 }
 
 TEST(GluedBase, ARandomThinBaseHasOpenings) {
