@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "core/analysis/fits.hpp"
+#include "core/analysis/kernel.hpp"
 #include "core/util/json_number.hpp"
 
 namespace demcheck {
@@ -97,20 +98,51 @@ TransportMetrics TransportAccumulator::metrics(const Fields& f, double gravity_x
   if (!g.gridded[2] || g.gridded[0] || g.gridded[1])
     throw std::invalid_argument("the transport checks need layers: a grid along z alone (--axes z)");
   const std::size_t n = g.size();
-  const double sigma = g.width.z(), frames = double(frames_);
-  // The loads above a height, with the kernel's Gaussian: sum_b load_b Phi((z_b - z) / sigma).
-  const auto above = [&](const std::vector<double>& load, double z) {
+  const double frames = double(frames_);
+  // Each side of a balance is smoothed as the layer's stress is (kernel.hpp): the stress of layer
+  // [a, b] is the cell average of the kernel-smoothed field, so a load at height zs counts in it
+  // by the layer-averaged kernel mass below zs,
+  //   below(zs) = mean over y in [a, b] of integral_{z' < zs} W(y - z') dz' = 1/2 + (H(zs - a) - H(zs - b)) / (b - a),
+  // and the fluid's stress enters through the same average. With these the coarse-grained momentum
+  // balance is an identity of the smoothed fields, for any width, layer thickness or profile
+  // (comparing with the load at the layer's centre, or with the unsmoothed tau_f, leaves an error
+  // of order width^2 times the profile's curvature: 3 % at the bed surface of the bedloads).
+  const AxisKernel kernel(g.width.z(), g.cutoff);
+  const auto below = [&](double zs, std::size_t k) {
+    const double a = g.edge(2, int(k)), b = g.upper(2, int(k));
+    return 0.5 + (kernel.H(zs - a) - kernel.H(zs - b)) / (b - a);
+  };
+  const auto above = [&](const std::vector<double>& load, std::size_t k) {
     double w = 0;
     for (std::size_t b = 0; b < z_nodes_.size(); ++b)
-      if (load[b] != 0) w += load[b] * 0.5 * std::erfc(-(z_nodes_[b] - z) / (std::sqrt(2.0) * sigma));
+      if (load[b] != 0) w += load[b] * below(z_nodes_[b], k);
     return w / (frames * area_);
+  };
+  // tau_f(z) as steps: 0 below the first face, the face's mean stress up to the middle between
+  // faces (0.1 d apart, against a kernel of 0.5 d: the steps' own error is of order 1e-4), the
+  // imposed stress above the last face. Each step up by D at c adds D (1 - below(c)) to a layer.
+  std::vector<double> steps_at, steps;
+  if (flowing_) {
+    double last = 0;
+    for (std::size_t j = 0; j < z_faces_.size(); ++j) {
+      const double t = stress_sum_[j] / frames;
+      steps_at.push_back(j == 0 ? z_faces_[0] : 0.5 * (z_faces_[j - 1] + z_faces_[j]));
+      steps.push_back(t - last);
+      last = t;
+    }
+    steps_at.push_back(z_faces_.back());
+    steps.push_back(top_stress_ - last);
+  }
+  const auto fluid_stress = [&](std::size_t k) {
+    double t = 0;
+    for (std::size_t j = 0; j < steps.size(); ++j) t += steps[j] * (1 - below(steps_at[j], k));
+    return t;
   };
   std::vector<double> wb(n), wv(n), sx(n);
   for (std::size_t k = 0; k < n; ++k) {
-    const double z = g.center(k).z();
-    wb[k] = std::isfinite(gravity_z) ? -gravity_z * above(mass_sum_, z) : TransportMetrics::nan;
-    wv[k] = drag_ ? wb[k] - above(drag_z_sum_, z) : TransportMetrics::nan;
-    sx[k] = drag_ && std::isfinite(gravity_x) ? -gravity_x * above(mass_sum_, z) - above(drag_x_sum_, z)
+    wb[k] = std::isfinite(gravity_z) ? -gravity_z * above(mass_sum_, k) : TransportMetrics::nan;
+    wv[k] = drag_ ? wb[k] - above(drag_z_sum_, k) : TransportMetrics::nan;
+    sx[k] = drag_ && std::isfinite(gravity_x) ? -gravity_x * above(mass_sum_, k) - above(drag_x_sum_, k)
                                               : TransportMetrics::nan;
   }
   // The x balance's scale: the imposed stress, or at rest the whole load along x (-inf: every grain)
@@ -130,14 +162,7 @@ TransportMetrics TransportAccumulator::metrics(const Fields& f, double gravity_x
   m.shear_balance_error = m.weight_balance_error = m.vertical_balance_error = 0;
   for (std::size_t k = 0; k < n; ++k) {
     const double z = g.center(k).z();
-    // tau_f at the layer: linear between the fluid's faces, tau above them, 0 below (0 at rest)
-    double tf = 0;
-    if (flowing_ && z >= z_faces_.back()) tf = top_stress_;
-    else if (flowing_ && z > z_faces_.front()) {
-      const std::size_t j = std::size_t(std::upper_bound(z_faces_.begin(), z_faces_.end(), z) - z_faces_.begin());
-      const double a = (z - z_faces_[j - 1]) / (z_faces_[j] - z_faces_[j - 1]);
-      tf = ((1 - a) * stress_sum_[j - 1] + a * stress_sum_[j]) / double(frames_);
-    }
+    const double tf = flowing_ ? fluid_stress(k) : 0.0;  // 0 at rest
     const Mat3 p = f.contact_stress[k] + f.kinetic_stress[k];
     const double pxz = f.rho[k] > 0 ? p(0, 2) : 0.0, pzz = f.rho[k] > 0 ? p(2, 2) : 0.0;
     m.z.push_back(z);

@@ -13,9 +13,10 @@
 // vertical drag (Snapshot::fluid_force). The buoyant overburden alone (F_z left out) is what the
 // paper's balance states; the mean vertical drag is not zero in the transport layer (the drag
 // grows with the slip, which is largest on grains just lifted off the bed), so both are reported.
-// "Above z" is taken with the coarse-graining's Gaussian (the CDF of its width), so that W is the
-// integral of the same smoothed densities that P is made of. The flux q = sum m v_x / (L_x L_y) per
-// frame shows whether the transport is statistically steady.
+// Both sides are smoothed as the layer's stress is: "above z" is the layer-averaged kernel mass
+// below each grain (transport.cpp), and tau_f is averaged with the same kernel, so that the
+// balance is an identity of the coarse-grained fields for any kernel width or layer thickness.
+// The flux q = sum m v_x / (L_x L_y) per frame shows whether the transport is statistically steady.
 #pragma once
 #include <cstddef>
 #include <limits>
@@ -41,7 +42,7 @@ struct TransportMetrics {
   // per layer: the x balance, (-P_xz + tau_f)/tau (flowing) or 1 + (P_xz - S)/S_0 (at rest); P_zz over
   // the buoyant overburden; P_zz over W (with the drag)
   std::vector<double> z, shear_balance, weight_balance, vertical_balance;
-  std::vector<double> fluid_stress;  // tau_f averaged over the frames, at the layers
+  std::vector<double> fluid_stress;  // tau_f averaged over the frames, smoothed as the layers' stress
   // Largest |balance - 1| over the checked layers: free of glued grains (fixed_fraction <= 0.01) and,
   // for the weight, carrying at least `min_overburden` of the largest overburden of those layers.
   double shear_balance_error = nan, weight_balance_error = nan, vertical_balance_error = nan;

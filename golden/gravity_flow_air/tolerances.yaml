@@ -1,4 +1,4 @@
-# Tolerances of gravity_flow_air (ci size), written by `demcheck golden regen` on 2026-12-21T10:45:30Z; edit the reasons freely, regen keeps this file.
+# Tolerances of gravity_flow_air (ci size), written by `demcheck golden regen` on 2026-12-21T11:55:07Z; edit the reasons freely, regen keeps this file.
 c_mu:
   abs: 0.021098988352746526
   rel: 0.01
@@ -36,14 +36,14 @@ pzz_mean:
   rel: 0.01
   reason: "4 sigma of the spread over seeds 11, 12, 13 (sigma = 0.0453), at least 0 absolute and 0.01 of the reference: another seed, compiler or machine is another sample of the same statistics"
 shear_balance_error:
-  abs: 0.041890234377163743
+  abs: 0.041995303906245597
   rel: 0.01
   reason: "4 sigma of the spread over seeds 11, 12, 13 (sigma = 0.0105), at least 0 absolute and 0.01 of the reference: another seed, compiler or machine is another sample of the same statistics"
 vertical_balance_error:
-  abs: 0.087545234163155017
+  abs: 0.087430948553018792
   rel: 0.01
   reason: "4 sigma of the spread over seeds 11, 12, 13 (sigma = 0.0219), at least 0 absolute and 0.01 of the reference: another seed, compiler or machine is another sample of the same statistics"
 weight_balance_error:
-  abs: 0.086475128777787749
+  abs: 0.086364180830450055
   rel: 0.01
   reason: "4 sigma of the spread over seeds 11, 12, 13 (sigma = 0.0216), at least 0 absolute and 0.01 of the reference: another seed, compiler or machine is another sample of the same statistics"

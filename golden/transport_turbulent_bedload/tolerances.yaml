@@ -1,4 +1,4 @@
-# Tolerances of transport_turbulent_bedload (ci size), written by `demcheck golden regen` on 2026-12-21T10:48:38Z; edit the reasons freely, regen keeps this file.
+# Tolerances of transport_turbulent_bedload (ci size), written by `demcheck golden regen` on 2026-12-21T11:57:44Z; edit the reasons freely, regen keeps this file.
 c_mu:
   abs: 0.019050336706161693
   rel: 0.01
@@ -36,14 +36,14 @@ pzz_mean:
   rel: 0.01
   reason: "4 sigma of the spread over seeds 11, 12, 13 (sigma = 0.0109), at least 0 absolute and 0.01 of the reference: another seed, compiler or machine is another sample of the same statistics"
 shear_balance_error:
-  abs: 0.047166443973083741
+  abs: 0.056360303331518438
   rel: 0.01
-  reason: "4 sigma of the spread over seeds 11, 12, 13 (sigma = 0.0118), at least 0 absolute and 0.01 of the reference: another seed, compiler or machine is another sample of the same statistics"
+  reason: "4 sigma of the spread over seeds 11, 12, 13 (sigma = 0.0141), at least 0 absolute and 0.01 of the reference: another seed, compiler or machine is another sample of the same statistics"
 vertical_balance_error:
-  abs: 0.15598104866758578
+  abs: 0.1561471685500542
   rel: 0.01
   reason: "4 sigma of the spread over seeds 11, 12, 13 (sigma = 0.039), at least 0 absolute and 0.01 of the reference: another seed, compiler or machine is another sample of the same statistics"
 weight_balance_error:
-  abs: 0.17712476620773643
+  abs: 0.1775236979867614
   rel: 0.01
-  reason: "4 sigma of the spread over seeds 11, 12, 13 (sigma = 0.0443), at least 0 absolute and 0.01 of the reference: another seed, compiler or machine is another sample of the same statistics"
+  reason: "4 sigma of the spread over seeds 11, 12, 13 (sigma = 0.0444), at least 0 absolute and 0.01 of the reference: another seed, compiler or machine is another sample of the same statistics"

@@ -1,4 +1,4 @@
-# Tolerances of transport_viscous_bedload (ci size), written by `demcheck golden regen` on 2026-12-21T10:46:40Z; edit the reasons freely, regen keeps this file.
+# Tolerances of transport_viscous_bedload (ci size), written by `demcheck golden regen` on 2026-12-21T11:56:21Z; edit the reasons freely, regen keeps this file.
 c_mu:
   abs: 0.066363787686081657
   rel: 0.01
@@ -36,14 +36,14 @@ pzz_mean:
   rel: 0.01
   reason: "4 sigma of the spread over seeds 11, 12, 13 (sigma = 0.0212), at least 0 absolute and 0.01 of the reference: another seed, compiler or machine is another sample of the same statistics"
 shear_balance_error:
-  abs: 0.055241706905713978
+  abs: 0.040218982525648359
   rel: 0.01
-  reason: "4 sigma of the spread over seeds 11, 12, 13 (sigma = 0.0138), at least 0 absolute and 0.01 of the reference: another seed, compiler or machine is another sample of the same statistics"
+  reason: "4 sigma of the spread over seeds 11, 12, 13 (sigma = 0.0101), at least 0 absolute and 0.01 of the reference: another seed, compiler or machine is another sample of the same statistics"
 vertical_balance_error:
-  abs: 0.16294675226595112
+  abs: 0.16167220354511391
   rel: 0.01
-  reason: "4 sigma of the spread over seeds 11, 12, 13 (sigma = 0.0407), at least 0 absolute and 0.01 of the reference: another seed, compiler or machine is another sample of the same statistics"
+  reason: "4 sigma of the spread over seeds 11, 12, 13 (sigma = 0.0404), at least 0 absolute and 0.01 of the reference: another seed, compiler or machine is another sample of the same statistics"
 weight_balance_error:
-  abs: 0.098729771749998418
+  abs: 0.09875252019614994
   rel: 0.01
   reason: "4 sigma of the spread over seeds 11, 12, 13 (sigma = 0.0247), at least 0 absolute and 0.01 of the reference: another seed, compiler or machine is another sample of the same statistics"

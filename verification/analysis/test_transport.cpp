@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: MIT
 // Sediment transport analysis (core/analysis/transport.hpp): the regime classifier reproduces the
 // paper's Table II for every transport row of its Table S1, and a bed of grains at rest in the
-// fluid carries its buoyant weight, P_zz(z) = sum_{above} m g~ / (L_x L_y), layer by layer.
+// fluid carries its buoyant weight, P_zz(z) = sum_{above} m g~ / (L_x L_y), layer by layer; the
+// fluid stress enters the balance smoothed as the layers' stress is.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -127,6 +128,54 @@ TEST(Transport, ABedAtRestOnASlopeInAirCarriesItsLoadAlongTheSlope) {
   AnalyzeOptions steep = o;
   steep.buoyant_gravity_x *= 2;
   EXPECT_GT(analyze(steep).transport.shear_balance_error, 0.3);
+}
+
+TEST(Transport, TheFluidStressIsSmoothedAsTheLayersStressIs) {
+  // A fluid stress tau_f(z) = c (z - z0)^2 on faces 0.1 d apart, over layers of variable thickness
+  // (0.2 to 2 d) with a kernel of width 0.5 truncated at 3 widths. Smoothed and averaged over the
+  // layer [a, b] as the layer's stress is, it is exactly
+  //   c (mean of (y - z0)^2 over [a, b] + var + h_f^2 / 12),
+  // var the truncated Gaussian's variance sigma^2 (1 - 2 t phi(t) / erf(t / sqrt 2)), t = 3, and
+  // -h_f^2 / 12 the faces' steps (tau_f constant between the middles of faces; the sawtooth's
+  // mean under a kernel 5 faces wide is exp(-2 pi^2 sigma^2 / h_f^2) = e^-493 from 0). The value
+  // at the layer's centre, what the balance compared before, is off by c (var + (b - a)^2 / 12).
+  const double c = 0.01, z0 = 7.0, sigma = 0.5, hf = 0.1;
+  Snapshot s;
+  s.box.length = Vec3(10, 1, 30);
+  for (int k = 0; k <= 300; ++k) s.fluid.z.push_back(k * hf);
+  for (int k = 0; k < 300; ++k) s.fluid.stress.push_back(c * std::pow((k + 0.5) * hf - z0, 2));
+  s.fluid.u.assign(s.fluid.z.size(), 0.0);
+  s.fluid.top_stress = s.fluid.stress.back();
+  TransportAccumulator acc;
+  acc.add(s);
+  acc.add(s);
+  Fields f;
+  f.grid.lo = Vec3(0, 0, 5);
+  f.grid.hi = Vec3(10, 1, 25);
+  f.grid.width = Vec3(1, 1, sigma);
+  for (double z = 5; z < 25 - 1e-9; z += (z < 12 ? 0.2 : 2.0)) f.grid.z_edges.push_back(z);
+  f.grid.z_edges.push_back(25);
+  f.grid.cells = {1, 1, int(f.grid.z_edges.size()) - 1};
+  const std::size_t n = f.grid.size();
+  f.rho.assign(n, 0.0);  // no grains: the balance is tau_f alone
+  f.fixed_fraction.assign(n, 0.0);
+  f.contact_stress.assign(n, Mat3::Zero());
+  f.kinetic_stress.assign(n, Mat3::Zero());
+  const TransportMetrics m = acc.metrics(f, TransportMetrics::nan, TransportMetrics::nan);
+  ASSERT_EQ(m.fluid_stress.size(), n);
+  const double t = 3.0;
+  const double var = sigma * sigma * (1 - 2 * t * std::exp(-t * t / 2) / std::sqrt(2 * M_PI) / std::erf(t / std::sqrt(2.0)));
+  double worst_centre = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    const double a = f.grid.z_edges[k] - z0, b = f.grid.z_edges[k + 1] - z0;
+    const double expected = c * ((a * a + a * b + b * b) / 3 + var + hf * hf / 12);
+    // 1e-9 of tau: the kernel's cut at 3 widths is a jump, against which the faces' sawtooth does
+    // not average out exponentially (measured 6e-11 of tau, the same in every layer)
+    EXPECT_NEAR(m.fluid_stress[k], expected, 1e-9 * s.fluid.top_stress) << "layer " << k;
+    EXPECT_NEAR(m.shear_balance[k], expected / s.fluid.top_stress, 1e-9);
+    worst_centre = std::max(worst_centre, std::fabs(c * std::pow(0.5 * (a + b), 2) - expected));
+  }
+  EXPECT_GT(worst_centre, 0.2 * c);  // the can-fail side: tau_f at the centre misses by c var at least
 }
 
 }  // namespace
