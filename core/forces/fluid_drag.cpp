@@ -92,7 +92,7 @@ void FluidDrag::couple(const System& s, double dt_fluid) {
 
 void FluidDrag::apply(System& s) {
   if (flow_ && s.time >= fluid_.flow->from && (!started_ || s.step % fluid_.flow->every == 0)) {
-    couple(s, started_ ? double(fluid_.flow->every) * s.dt : 0.0);
+    couple(s, started_ || fluid_.flow->start_from_rest ? double(fluid_.flow->every) * s.dt : 0.0);
     started_ = true;
   }
   Particles& p = s.particles;

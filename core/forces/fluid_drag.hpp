@@ -43,6 +43,10 @@ struct FluidFlowParams {
   std::size_t cells = 0;      // grid intervals
   int every = 20;             // DEM steps per fluid step
   double from = 0.0;          // the flow starts at this time (before it the fluid is at rest: the bed settles)
+  // How it starts: from the steady profile over the bed as it is then (the clear-water profile of a
+  // bed at rest), or from rest (`start: rest`), the imposed stress accelerating it from the top down
+  // while the grains it sets moving feed back on it as it builds up.
+  bool start_from_rest = false;
 };
 
 struct FluidParams {

@@ -292,6 +292,7 @@ Scene load_scene_text(const std::string& text, const std::string& name) {
           q.cells = std::max<std::size_t>(2, std::size_t(cells));
           q.every = fw->in_range_or<int>("every", 1, 100000, q.every);
           q.from = fw->nonnegative_or<double>("from", 0.0);
+          q.start_from_rest = fw->choice("start", {"steady", "rest"}, "steady") == "rest";
           fw->finish();
           fp.flow = q;
         }

@@ -4,7 +4,8 @@
 // stress to the bed through the drag: sum_i c_i (u(z_i) - v_i) = (tau - tau_f(z0)) L_x L_y, the
 // two sides of the exchange computed independently (the grains' drag from the interpolated
 // velocity, the fluid's stress from its own profile), with tau = Theta (rho_p - rho_f) g d from the
-// Shields number. Free grains over the bed are pushed downstream, and the scene keys are checked.
+// Shields number. Free grains over the bed are pushed downstream, a flow started from rest gains
+// the imposed stress times the time as momentum, and the scene keys are checked.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -89,10 +90,43 @@ TEST(FluidFlow, GrainsAboveTheBedArePushedDownstream) {
   EXPECT_GT(vx / double(free), 0.0) << "the free grains' mean x velocity";
 }
 
+// The fluid's momentum per area, sum over the nodes of rho_f u_k times the node's share of the grid
+// (h; the top node h/2: core/fluid/rans1d.cpp).
+double fluid_momentum(const Rans1d& flow) {
+  const std::vector<double>& u = flow.u();
+  double m = 0;
+  for (std::size_t k = 1; k < u.size(); ++k) m += (k + 1 == u.size() ? 0.5 : 1.0) * flow.spacing() * u[k];
+  return flow.params().density * m;
+}
+
+TEST(FluidFlow, AFlowStartedFromRestGainsTheImposedStressTimesTheTimeAsMomentum) {
+  // `start: rest`: the fluid starts at u = 0 and the imposed stress accelerates it from the top.
+  // Until the motion reaches the bed (diffusion over 0.1 time units reaches about 1 d of the 29 d
+  // above the grains) nothing else acts on it, and the implicit step is conservative, so its
+  // momentum per area is tau t exactly: within 1e-14 relative as measured; 1e-9 allows the bed's drag on the
+  // exponentially small motion the implicit solve spreads down to it.
+  const int every = 5, couplings = 40;
+  for (const bool rest : {true, false}) {
+    const Scene sc = load_scene_text(bed_scene(kBed, ", every: 5" + std::string(rest ? ", start: rest" : "")), "bed");
+    System s = build_system(sc);
+    FluidDrag& f = fluid_term(s);
+    for (int k = 0; k < couplings * every; ++k) {
+      s.step = k;
+      s.time = k * s.dt;
+      f.apply(s);
+    }
+    const double tau = f.flow()->params().top_stress, t = couplings * every * s.dt;
+    if (rest) EXPECT_NEAR(fluid_momentum(*f.flow()), tau * t, 1e-9 * tau * t);
+    // the can-fail side: the default start is the steady profile, thousands of times that momentum
+    else EXPECT_GT(fluid_momentum(*f.flow()), 1e3 * tau * t);
+  }
+}
+
 TEST(FluidFlow, TheSceneKeysAreChecked) {
   EXPECT_THROW(load_scene_text(bed_scene(kBed, ", top: -1"), "bed"), InputError);
   EXPECT_THROW(load_scene_text(bed_scene(kBed, ", mixing_length: duran"), "bed"), InputError);
   EXPECT_THROW(load_scene_text(bed_scene(kBed, ", every: 0"), "bed"), InputError);
+  EXPECT_THROW(load_scene_text(bed_scene(kBed, ", start: ramp"), "bed"), InputError);
   EXPECT_THROW(load_scene_text(bed_scene(kBed, ", top: 1e300"), "bed"), InputError);  // a grid past 1e5 cells
   EXPECT_THROW(load_scene_text(bed_scene(kBed, ", spacing: 1e-9"), "bed"), InputError);
   std::string no_gravity = bed_scene(kBed);
