@@ -175,7 +175,7 @@ void to_json(nlohmann::json& j, const BinnedCmuFit& f) {
        {"c_mu_binned_n_bins", f.n_bins}};
 }
 
-HalvesDrift compare_halves(const std::vector<double>& x) {
+HalvesDrift compare_halves(const std::vector<double>& x, bool correlated) {
   HalvesDrift h;
   const std::size_t n1 = x.size() / 2, n2 = x.size() - n1;
   if (n1 < 2) return h;
@@ -189,6 +189,25 @@ HalvesDrift compare_halves(const std::vector<double>& x) {
   stats(0, n1, h.first, v1);
   stats(n1, n2, h.second, v2);
   h.se = std::sqrt(v1 / double(n1) + v2 / double(n2));
+  if (!correlated) return h;
+  const std::size_t n = x.size();
+  std::vector<double> r(n);
+  for (std::size_t k = 0; k < n; ++k) r[k] = x[k] - (k < n1 ? h.first : h.second);
+  const auto autocov = [&](std::size_t lag) {
+    double c = 0;
+    for (std::size_t k = 0; k + lag < n; ++k) c += r[k] * r[k + lag];
+    return c / double(n);
+  };
+  const double c0 = autocov(0);
+  if (!(c0 > 0)) return h;  // constant halves: nothing to correlate
+  double tau = -1;          // -1 + 2 sum_m Gamma_m, Gamma_m = rho_2m + rho_2m+1 (rho_0 = 1)
+  for (std::size_t m = 0; 2 * m + 1 < n / 2; ++m) {
+    const double gamma = (autocov(2 * m) + autocov(2 * m + 1)) / c0;
+    if (!(gamma > 0)) break;
+    tau += 2 * gamma;
+  }
+  h.inefficiency = std::max(1.0, tau);
+  h.se *= std::sqrt(h.inefficiency);
   return h;
 }
 

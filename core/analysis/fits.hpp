@@ -62,12 +62,17 @@ double percentile(std::vector<double> v, double p);
 
 // Steadiness of a time series: the means of its first and second half (the first has the smaller
 // half when the count is odd) and the standard error of their difference from each half's
-// variance; se is NaN with fewer than 2 values in a half.
+// variance; se is NaN with fewer than 2 values in a half. With `correlated` (a series of frames,
+// each close to the last) se is multiplied by sqrt(g), g >= 1 the statistical inefficiency
+// 1 + 2 sum_k rho_k of the residuals about each half's mean (a drift is not read as correlation),
+// summed by Geyer's initial positive sequence (pairs rho_2m + rho_2m+1 while positive): without it
+// a series whose frames are correlated over g of them reports drifts sqrt(g) times too significant.
 struct HalvesDrift {
   double first = kFitNaN, second = kFitNaN, se = kFitNaN;
+  double inefficiency = 1.0;  // g (1 unless correlated)
   double drift() const { return second - first; }
 };
-HalvesDrift compare_halves(const std::vector<double>& x);
+HalvesDrift compare_halves(const std::vector<double>& x, bool correlated = false);
 
 // Alternative: the same through-origin fit on bin means of mu against Pe, sqrt of the bin's mean Pe
 // as abscissa: c = sum(mean_i sqrt(x_i)) / sum(x_i) over bins with count >= min_count and

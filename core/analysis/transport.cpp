@@ -35,6 +35,7 @@ nlohmann::json transport_json(const TransportMetrics& m) {
           {"layers_checked", m.layers_checked},
           {"flux", num(m.flux)},
           {"flux_drift_sigma", num(m.flux_drift_sigma)},
+          {"flux_inefficiency", num(m.flux_inefficiency)},
           {"profiles", {{"z", nums(m.z)}, {"fluid_stress", nums(m.fluid_stress)}, {"shear_balance", nums(m.shear_balance)},
                         {"weight_balance", nums(m.weight_balance)},
                         {"vertical_balance", nums(m.vertical_balance)}}}};
@@ -186,8 +187,9 @@ TransportMetrics TransportAccumulator::metrics(const Fields& f, double gravity_x
   double sum = 0;
   for (double q : flux_) sum += q;
   m.flux = sum / double(flux_.size());
-  const HalvesDrift h = compare_halves(flux_);
+  const HalvesDrift h = compare_halves(flux_, /*correlated=*/true);
   if (std::isfinite(h.se)) m.flux_drift_sigma = h.se > 0 ? h.drift() / h.se : 0.0;
+  if (std::isfinite(h.se)) m.flux_inefficiency = h.inefficiency;
   return m;
 }
 

@@ -49,6 +49,7 @@ struct TransportMetrics {
   std::size_t layers_checked = 0;
   // Flux: mean, and the second half of the frames' mean minus the first's over its standard error.
   double flux = nan, flux_drift_sigma = nan;
+  double flux_inefficiency = nan;  // frames per independent sample of the flux (compare_halves)
 };
 
 // The summary.json object "transport" (docs/summary_keys.md); NaN as null.

@@ -255,3 +255,37 @@ TEST(FitsCollapse, MetricsSeparatePecletFromInertialNumber) {
   EXPECT_TRUE(std::isnan(cm.mu_vs_i_nu.within));
   EXPECT_EQ(cm.mu_vs_i_nu.n_points, 0u);
 }
+
+TEST(FitsSteadiness, CorrelatedFramesCountAsFewerSamples) {
+  // 200 series of 2000 frames of an AR(1) process x_k = a x_{k-1} + e_k, a = 0.8, with no drift:
+  // the statistical inefficiency is g = (1 + a)/(1 - a) = 9 frames per independent sample.
+  // Counted (`correlated`), the drift over its standard error is a standard normal; taken as
+  // independent frames it is sqrt(9) = 3 times wider, and 50 % of steady series would pass 2 sigma.
+  std::mt19937_64 rng(11);
+  std::normal_distribution<double> noise(0.0, 1.0);
+  const auto series = [&](double a) {
+    std::vector<double> x(2000);
+    double v = noise(rng) / std::sqrt(1 - a * a);  // start in the stationary state
+    for (double& xi : x) xi = v = a * v + noise(rng);
+    return x;
+  };
+  double g = 0, z2 = 0, z2_iid = 0, g_white = 0;
+  const int runs = 200;
+  for (int r = 0; r < runs; ++r) {
+    const std::vector<double> x = series(0.8);
+    const HalvesDrift c = compare_halves(x, true), i = compare_halves(x);
+    EXPECT_NEAR(c.drift(), i.drift(), 1e-15);
+    g += c.inefficiency / runs;
+    z2 += std::pow(c.drift() / c.se, 2) / runs;
+    z2_iid += std::pow(i.drift() / i.se, 2) / runs;
+    g_white += compare_halves(series(0.0), true).inefficiency / runs;
+  }
+  // Geyer's estimate of g scatters by about 20 % a series (2 (2 M + 1) / n, M about 20 lags), so
+  // 1.4 % over 200 (measured 9.25); 10 % bounds it.
+  EXPECT_NEAR(g, 9.0, 0.9);
+  // the mean of z^2 over 200 standard normals: 1 within 0.1 (one sigma; measured 1.02), bounded at 0.3
+  EXPECT_NEAR(z2, 1.0, 0.3);
+  EXPECT_GT(z2_iid, 5.0);  // the can-fail side: measured 9.2
+  // white noise: g = 1, its estimate clamped at 1 and biased up by the positive pairs kept (1.05)
+  EXPECT_LT(g_white, 1.2);
+}
