@@ -37,6 +37,8 @@ void print_result(const Scene& sc, const RunResult& r, const std::string& out, c
                   const std::string& ckpt) {
   fmt::print("{} steps of {} particles in {:.3f} s: {:.4g} particle-steps/s, {} neighbour-list builds ({} near-list refilters)\n",
              r.steps, r.particles, r.wall_seconds, r.particle_steps_per_second, r.neighbor_builds, r.near_refreshes);
+  fmt::print("deepest overlap {:.3g} of the smaller radius, at t = {:.6g} (stability.max_overlap_fraction: {:.3g})\n",
+             r.deepest_overlap, r.deepest_time, sc.max_overlap_fraction);
   if (r.interrupted) {
     fmt::print("interrupted at step {}: the last frame was written and the files closed.\n", r.steps);
     if (!ckpt.empty())

@@ -168,6 +168,10 @@ RunResult run_scene(const Scene& sc, const RunOptions& opt) {
   };
   const double vmax = speed_limit(sc, s);
   check_stability(s, sc.max_overlap_fraction, vmax, ti);
+  const auto watch_deepest = [&]() {
+    if (s.deepest.ratio > res.deepest_overlap) res.deepest_overlap = s.deepest.ratio, res.deepest_time = s.time;
+  };
+  watch_deepest();
 
   SignalGuard guard;
   const bool tty = opt.progress && isatty(STDERR_FILENO);
@@ -181,6 +185,7 @@ RunResult run_scene(const Scene& sc, const RunOptions& opt) {
     vv.step(frame ? &contacts : nullptr);
     if (k % sc.check_every == 0 || frame) check_stability(s, sc.max_overlap_fraction, vmax, ti);
     else check_overlap(s, sc.max_overlap_fraction, ti);  // O(1): the force pass tracked the deepest contact
+    watch_deepest();
     if (frame) emit();
     res.steps = k;
     if (opt.checkpoint_every > 0 && k % opt.checkpoint_every == 0 && k != steps) checkpoint();

@@ -39,6 +39,10 @@ struct RunResult {
   double particle_steps_per_second = 0;
   long neighbor_builds = 0;
   long near_refreshes = 0;  // refilters of the near list (VerletList::near), this run
+  // The deepest contact of this run (delta over the smaller radius; a wall: the grain's), as the
+  // force passes found it, and when: how close the run came to its stability.max_overlap_fraction.
+  double deepest_overlap = 0;
+  double deepest_time = 0;
   bool interrupted = false;     // SIGINT/SIGTERM: the current frame was finished and files closed
   TimestepInfo timestep;
   std::size_t particles = 0;

@@ -135,7 +135,9 @@ std::map<std::string, double> run_golden(const GoldenRegime& g, const std::strin
   const auto t0 = std::chrono::steady_clock::now();
   const RunResult rr = run_scene(sc, ro);
   if (seconds) *seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  if (log) log(fmt::format("  {} steps of {} particles in {:.1f} s", rr.steps, rr.particles, rr.wall_seconds));
+  if (log)
+    log(fmt::format("  {} steps of {} particles in {:.1f} s; deepest overlap {:.3g} r at t = {:.4g}", rr.steps,
+                    rr.particles, rr.wall_seconds, rr.deepest_overlap, rr.deepest_time));
   AnalyzeOptions o = g.analysis;
   o.inputs = {{out, ""}};
   complete_from_scene(o, sc);  // the drum, the fluid's viscosity, the buoyant gravity

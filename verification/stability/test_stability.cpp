@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "core/integrate/run.hpp"
+#include "core/scene/build.hpp"
 #include "core/scene/scene.hpp"
 #include "core/verify/cases.hpp"
 #include "core/verify/stability_map.hpp"
@@ -91,6 +92,36 @@ time: {dt_over_tc: 0.02, impact_speed: 1.0, steps: 400}
     EXPECT_NE(m.find("step "), std::string::npos) << m;
     EXPECT_NE(m.find("Likely cause"), std::string::npos) << m;
   }
+}
+
+TEST(Stability, TheRunReportsItsDeepestOverlapAsTheClosedFormGivesIt) {
+  // A head-on linear pair, relative speed v = 2, e = 0.5: the overlap is the damped oscillator's,
+  // delta(t) = (v/w_d) exp(-zeta w0 t) sin(w_d t), whose maximum is
+  //   delta_max = (v/w0) exp(-zeta/sqrt(1 - zeta^2) atan(sqrt(1 - zeta^2)/zeta)),
+  // w0 = sqrt(k/m*), zeta = -ln e / sqrt(pi^2 + ln^2 e) (physics.md 1.2).
+  const std::string text = R"(scene: pair
+dimension: 3
+domain: {size: [8, 8, 8], origin: [-4, -4, -4]}
+particles:
+  list:
+    - {position: [-0.6, 0, 0], velocity: [1, 0, 0], radius: 0.5}
+    - {position: [0.6, 0, 0], velocity: [-1, 0, 0], radius: 0.5}
+contact: {normal: {law: linear, stiffness: 1000, restitution: 0.5}}
+time: {dt_over_tc: 0.002, steps: 2500}
+)";
+  const Scene sc = load_scene_text(text, "pair.yaml");
+  const System sys = build_system(sc);
+  const double m = 0.5 * sys.particles.mass[0], w0 = std::sqrt(1000 / m);
+  const double le = std::log(0.5), zeta = -le / std::sqrt(M_PI * M_PI + le * le), root = std::sqrt(1 - zeta * zeta);
+  const double expected = 2.0 / w0 * std::exp(-zeta / root * std::atan(root / zeta)) / 0.5;  // over the radius
+  RunOptions o;
+  o.progress = false;
+  const RunResult r = run_scene(sc, o);
+  // dt = t_c/500: the sampled peak is low by (w_d dt)^2 / 8 = 2e-5 and the scheme's error is of
+  // order (w dt)^2 = 4e-5 (measured 7e-7 relative); 1e-3 bounds both
+  EXPECT_NEAR(r.deepest_overlap, expected, 1e-3 * expected);
+  // at the peak's time: the contact starts when the 0.2 gap has closed at speed 2, t = 0.1
+  EXPECT_NEAR(r.deepest_time, 0.1 + std::atan(root / zeta) / (w0 * root), 2 * sys.dt);
 }
 
 TEST(Stability, SmallParticleDeepInsideALargeOneIsCaughtAtTheStart) {
