@@ -29,6 +29,9 @@ double floor_of(const std::string& metric) {
   if (metric == "mu_mean") return 0.005;
   if (metric == "angle_of_repose") return 0.5;      // degrees: the surface fit's resolution at CI size
   if (metric == "flowing_layer_depth") return 0.25;  // d: half the profile's sampling step
+  // cells: a layer whose Pe, M or lambda sits at its threshold goes either way in another sample,
+  // which three seeds that agree (spread 0) do not show
+  if (metric == "n_closed" || metric == "n_valid") return 2.0;
   return 0.0;
 }
 constexpr double kSigmas = 4.0;     // tolerance = 4 sigma of the seed-to-seed spread
@@ -108,6 +111,11 @@ std::map<std::string, double> golden_metrics(const AnalyzeResult& r) {
     m["weight_balance_error"] = r.transport.weight_balance_error;
     m["vertical_balance_error"] = r.transport.vertical_balance_error;
     m["flux"] = r.transport.flux;
+    // the smallest mu among the valid cells: in saltation it falls below 0.1 under the bed surface
+    double mu_min = std::nan("");
+    for (std::size_t k = 0; k < lr.size(); ++k)
+      if (lr.valid[k] && std::isfinite(lr.mu[k]) && !(lr.mu[k] >= mu_min)) mu_min = lr.mu[k];
+    m["mu_min"] = mu_min;
   }
   if (r.drum) {
     m["angle_of_repose"] = r.drum->angle_deg;
