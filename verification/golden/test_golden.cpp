@@ -3,9 +3,12 @@
 // mechanism catches a changed result (a tampered reference fails the metric it changed).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -38,14 +41,38 @@ TEST(Golden, RegenThenCheckPassesAndATamperedReferenceFails) {
   for (const GoldenRow& r : bad.rows) EXPECT_EQ(r.pass, r.metric != "phi_mean") << r.metric;
 }
 
-// The shipped regimes, through the command as CI runs it.
-TEST(Golden, ShippedRegimesPassAtCiSize) {
-  const std::string cmd = std::string(DEMCHECK_BINARY) + " golden check --root " + DEMCHECK_SOURCE_DIR +
-                          "/golden --work " + ::testing::TempDir() + "/golden_work > " + ::testing::TempDir() +
-                          "/golden_check.log 2>&1";
+// The shipped regimes, through the command as CI runs it: one test per regime, so that each has
+// the suite's timeout to itself and ctest -j runs them side by side (together they take minutes).
+std::vector<std::string> shipped_regimes() {
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(fs::path(DEMCHECK_SOURCE_DIR) / "golden"))
+    if (fs::exists(e.path() / "golden.yaml")) names.push_back(e.path().filename().string());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+class ShippedRegime : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(ShippedRegime, PassesAtCiSize) {
+  const std::string name = GetParam(), log_file = ::testing::TempDir() + "/golden_check_" + name + ".log";
+  const std::string cmd = std::string(DEMCHECK_BINARY) + " golden check " + name + " --root " + DEMCHECK_SOURCE_DIR +
+                          "/golden --work " + ::testing::TempDir() + "/golden_work_" + name + " > " + log_file + " 2>&1";
   const int rc = std::system(cmd.c_str());
-  std::ifstream log(::testing::TempDir() + "/golden_check.log");
+  std::ifstream log(log_file);
   const std::string text((std::istreambuf_iterator<char>(log)), std::istreambuf_iterator<char>());
   EXPECT_EQ(WEXITSTATUS(rc), 0) << text;
-  EXPECT_NE(text.find("PASS"), std::string::npos) << text;
+  EXPECT_NE(text.find(name + " (ci): PASS"), std::string::npos) << text;
+}
+
+INSTANTIATE_TEST_SUITE_P(Golden, ShippedRegime, ::testing::ValuesIn(shipped_regimes()),
+                         [](const ::testing::TestParamInfo<std::string>& i) { return i.param; });
+
+TEST(Golden, EveryFolderUnderGoldenIsARegime) {
+  // the tests above are made from the folders holding a golden.yaml: a regime folder without one
+  // would be skipped unseen
+  for (const auto& e : fs::directory_iterator(fs::path(DEMCHECK_SOURCE_DIR) / "golden"))
+    if (e.is_directory()) {
+      EXPECT_TRUE(fs::exists(e.path() / "golden.yaml")) << e.path();
+    }
+  EXPECT_GE(shipped_regimes().size(), 9u);  // the nine shipped on 2026-12-21
 }
