@@ -136,8 +136,9 @@ TEST(Transport, TheFluidStressIsSmoothedAsTheLayersStressIs) {
   // layer [a, b] as the layer's stress is, it is exactly
   //   c (mean of (y - z0)^2 over [a, b] + var + h_f^2 / 12),
   // var the truncated Gaussian's variance sigma^2 (1 - 2 t phi(t) / erf(t / sqrt 2)), t = 3, and
-  // -h_f^2 / 12 the faces' steps (tau_f constant between the middles of faces; the sawtooth's
-  // mean under a kernel 5 faces wide is exp(-2 pi^2 sigma^2 / h_f^2) = e^-493 from 0). The value
+  // h_f^2 / 12 the faces' steps (tau_f constant between the middles of faces: with u = z - z_face,
+  // (z_face - z0)^2 - (z - z0)^2 = -2 (z - z0) u + u^2, of mean h_f^2 / 12, since the sawtooth u
+  // averages to 0 under a kernel 5 faces wide, to exp(-2 pi^2 sigma^2 / h_f^2) = e^-493). The value
   // at the layer's centre, what the balance compared before, is off by c (var + (b - a)^2 / 12).
   const double c = 0.01, z0 = 7.0, sigma = 0.5, hf = 0.1;
   Snapshot s;
