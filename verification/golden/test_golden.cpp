@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -12,6 +13,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/analysis/transport.hpp"
+#include "core/scene/scene.hpp"
 #include "core/verify/golden.hpp"
 #include "verification/golden/tiny_regime.hpp"
 
@@ -67,6 +70,27 @@ TEST_P(ShippedRegime, PassesAtCiSize) {
 INSTANTIATE_TEST_SUITE_P(Golden, ShippedRegime, ::testing::ValuesIn(shipped_regimes()),
                          [](const ::testing::TestParamInfo<std::string>& i) { return i.param; });
 
+TEST(Golden, EachTransportRegimeRunsTheTableIIRegimeItIsNamedFor) {
+  // transport_<regime>: s = rho_p / rho_f and Ga = sqrt((s - 1) |g| d^3) / nu of its CI scene
+  // (d the mean diameter) fall in the Table II regime of its name, spaces and hyphens as
+  // underscores. A wrong viscosity or density in a scene (the regime's only inputs) fails here.
+  int transport = 0;
+  for (const std::string& name : shipped_regimes()) {
+    if (name.rfind("transport_", 0) != 0) continue;
+    ++transport;
+    const Scene sc = load_scene_file(std::string(DEMCHECK_SOURCE_DIR) + "/golden/" + name + "/scene_ci.yaml");
+    ASSERT_TRUE(sc.fluid && sc.gravity) << name;
+    ASSERT_TRUE(sc.particles.generate) << name;
+    const double s = sc.particles.density / sc.fluid->density, d = sc.particles.generate->mean_diameter;
+    const double ga = std::sqrt((s - 1) * sc.gravity->norm() * d * d * d) / sc.fluid->nu();
+    std::string regime = transport_regime(s, ga);
+    std::replace(regime.begin(), regime.end(), ' ', '_');
+    std::replace(regime.begin(), regime.end(), '-', '_');
+    EXPECT_EQ("transport_" + regime, name) << "s = " << s << ", Ga = " << ga;
+  }
+  EXPECT_EQ(transport, 5);  // Table II's five transport regimes, one golden dataset each
+}
+
 TEST(Golden, EveryFolderUnderGoldenIsARegime) {
   // the tests above are made from the folders holding a golden.yaml: a regime folder without one
   // would be skipped unseen
@@ -74,5 +98,5 @@ TEST(Golden, EveryFolderUnderGoldenIsARegime) {
     if (e.is_directory()) {
       EXPECT_TRUE(fs::exists(e.path() / "golden.yaml")) << e.path();
     }
-  EXPECT_GE(shipped_regimes().size(), 9u);  // the nine shipped on 2026-12-21
+  EXPECT_GE(shipped_regimes().size(), 11u);  // the eleven shipped on 2026-12-21
 }
