@@ -26,6 +26,8 @@ void read_analysis_options(const MapReader& a, AnalyzeOptions& o) {
   // Yield-metric binning (docs/summary_keys.md): coarser for small data sets.
   o.yield.nbins = std::size_t(a.positive_or<std::int64_t>("yield_bins", std::int64_t(o.yield.nbins)));
   o.yield.min_count = std::size_t(a.positive_or<std::int64_t>("yield_min_count", std::int64_t(o.yield.min_count)));
+  o.yield.plateau_bins =
+      std::size_t(a.positive_or<std::int64_t>("yield_plateau_bins", std::int64_t(o.yield.plateau_bins)));
   if (a.has("drum") && !a.has_map("drum")) {
     if (a.required<std::string>("drum") != "scene")
       throw a.error("drum", "expected 'scene' (the drum of the scene that is analysed) or {center: [x, z], radius: R}");

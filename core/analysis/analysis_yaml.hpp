@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: MIT
 // The `analysis:` block shared by golden.yaml and sweep files: which frames, which grid, how many
 // time blocks and bootstrap resamples, how the yield metrics bin. Keys: from, to, axes, width,
-// spacing, blocks, resamples, yield_bins, yield_min_count, drum: {center: [x, z], radius: R}.
+// spacing, layers, blocks, resamples, yield_bins, yield_min_count, yield_plateau_bins,
+// drum: scene | {center: [x, z], radius: R}.
 #pragma once
 #include "core/analysis/analyze.hpp"
 #include "core/util/yaml_reader.hpp"

@@ -58,6 +58,15 @@ CLI::App* add_analyze_command(CLI::App& app, AnalyzeCommand& c) {
   a->add_option("--closed-pe", o.rheology.closed_pe, "closed point: Pe >= this ...")->capture_default_str();
   a->add_option("--closed-m", o.rheology.closed_m, "... or M >= this")->capture_default_str();
   a->add_option("--c-y", o.rheology.c_Y, "c_Y of P_xx/P_zz - c_Y")->capture_default_str();
+  a->add_option("--yield-bins", o.yield.nbins, "log-spaced Pe (and M) bins of the yield metrics (mu_s*, leave points)")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  a->add_option("--yield-min-count", o.yield.min_count, "points for a yield-metric bin to count as resolved")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  a->add_option("--yield-plateau-bins", o.yield.plateau_bins, "mu_s* pools the lowest this-many resolved Pe bins")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
   a->add_option("--max-fixed-fraction", o.rheology.max_fixed_fraction,
                 "cells with more of their density from glued grains are wall, not flow")
       ->capture_default_str();

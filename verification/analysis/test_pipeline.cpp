@@ -163,8 +163,21 @@ TEST(Pipeline, CommandWritesFieldsAndDocumentedSummary) {
   EXPECT_EQ(j["grid"]["axes"], "xz");
   EXPECT_EQ(j["frames"], H5mdReader(h5).frames());
   EXPECT_TRUE(std::ifstream(dir + "/fields.h5").good());
+  // the defaults of the yield metrics' binning (docs/summary_keys.md) ...
+  EXPECT_EQ(j["yield_nbins"], 20);
+  EXPECT_EQ(j["yield_min_count"], 10);
+  EXPECT_EQ(j["yield_plateau_bins"], 2);
+  // ... and the options that change them reach the metrics
+  ASSERT_EQ(std::system((bin + " analyze " + h5 + " -o " + dir + "_yield --axes z --width 1 --blocks 4 --yield-bins 7 " +
+                         "--yield-min-count 3 --yield-plateau-bins 1 > " + dir + "_yield.log 2>&1").c_str()),
+            0);
+  const nlohmann::json y = nlohmann::json::parse(std::ifstream(dir + "_yield/summary.json"));
+  EXPECT_EQ(y["yield_nbins"], 7);
+  EXPECT_EQ(y["yield_min_count"], 3);
+  EXPECT_EQ(y["yield_plateau_bins"], 1);
 
   // Bad input: exit code 2 and a message.
+  EXPECT_EQ(WEXITSTATUS(std::system((bin + " analyze " + h5 + " --yield-bins 0 -o " + dir + " > /dev/null 2>&1").c_str())), 2);
   EXPECT_EQ(WEXITSTATUS(std::system((bin + " analyze /nonexistent.h5 -o " + dir + " > /dev/null 2>&1").c_str())), 2);
   EXPECT_EQ(WEXITSTATUS(std::system((bin + " analyze " + h5 + " --axes q -o " + dir + " > /dev/null 2>&1").c_str())), 2);
   EXPECT_EQ(WEXITSTATUS(std::system((bin + " analyze " + h5 + " --axes y -o " + dir + " > /dev/null 2>&1").c_str())), 2);
