@@ -5,9 +5,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -15,6 +18,7 @@
 
 #include "core/analysis/transport.hpp"
 #include "core/scene/scene.hpp"
+#include "core/sweep/sweep_spec.hpp"
 #include "core/verify/golden.hpp"
 #include "verification/golden/tiny_regime.hpp"
 
@@ -89,6 +93,33 @@ TEST(Golden, EachTransportRegimeRunsTheTableIIRegimeItIsNamedFor) {
     EXPECT_EQ("transport_" + regime, name) << "s = " << s << ", Ga = " << ga;
   }
   EXPECT_EQ(transport, 5);  // Table II's five transport regimes, one golden dataset each
+}
+
+TEST(Golden, EachGravityFlowOfTheSweepIsTheTableS1RowItIsNamedFor) {
+  // GaX_aY: Ga = sqrt((s - 1) |g| d^3) / nu and alpha = atan(g_x / -g_z) of the member's scene are
+  // X and Y (to the 6 digits the file gives), s = 2000, and alpha lies in Table S1's range for that
+  // Ga: from the row's flow threshold up to 60 degrees.
+  const std::map<int, double> threshold = {{2, 51}, {5, 48}, {10, 42}, {20, 36}, {50, 33}, {100, 30}};
+  const SweepSpec spec = load_sweep_file(std::string(DEMCHECK_SOURCE_DIR) + "/golden/gravity_flow_air/sweep_ga_alpha.yaml");
+  std::set<int> rows;
+  for (const SweepMember& m : spec.members) {
+    const Scene sc = load_scene_text(member_scene_text(spec, m), m.name);
+    ASSERT_TRUE(sc.fluid && sc.gravity && sc.particles.generate) << m.name;
+    int ga_name = 0, alpha_name = 0;
+    ASSERT_EQ(std::sscanf(m.name.c_str(), "Ga%d_a%d", &ga_name, &alpha_name), 2) << m.name;
+    const double s = sc.particles.density / sc.fluid->density, d = sc.particles.generate->mean_diameter;
+    const double ga = std::sqrt((s - 1) * sc.gravity->norm() * d * d * d) / sc.fluid->nu();
+    const double alpha = std::atan2(sc.gravity->x(), -sc.gravity->z()) * 180 / M_PI;
+    EXPECT_NEAR(s, 2000, 1e-9) << m.name;
+    EXPECT_NEAR(ga, ga_name, 1e-5 * ga_name) << m.name;
+    EXPECT_NEAR(alpha, alpha_name, 1e-4) << m.name;
+    EXPECT_NEAR(sc.gravity->norm(), 1.0, 1e-6) << m.name;
+    ASSERT_TRUE(threshold.count(ga_name)) << m.name << ": not a Table S1 row";
+    EXPECT_GE(alpha, threshold.at(ga_name)) << m.name;
+    EXPECT_LE(alpha, 60 + 1e-4) << m.name;
+    rows.insert(ga_name);
+  }
+  EXPECT_EQ(rows.size(), threshold.size());  // every gravity-flow row of Table S1
 }
 
 TEST(Golden, EveryFolderUnderGoldenIsARegime) {
