@@ -2,7 +2,7 @@
 // The `analysis:` block shared by golden.yaml and sweep files: which frames, which grid, how many
 // time blocks and bootstrap resamples, how the yield metrics bin. Keys: from, to, axes, width,
 // spacing, layers, blocks, resamples, yield_bins, yield_min_count, yield_plateau_bins,
-// drum: scene | {center: [x, z], radius: R}.
+// max_fixed_fraction, drum: scene | {center: [x, z], radius: R}.
 #pragma once
 #include "core/analysis/analyze.hpp"
 #include "core/util/yaml_reader.hpp"

@@ -60,12 +60,17 @@ TEST(SweepSpec, VaryIsTheCartesianProductFirstKeySlowest) {
 TEST(SweepSpec, MembersSetSeveralKeysIncludingListElementsAndSeedsMultiply) {
   const SweepSpec sp = load_sweep_text(
       with_base("members:\n  - {name: slow, set: {drive.mean_shear_rate: 0.05, time.duration: 20, walls.1.pressure: 2.5},"
-                " analysis: {from: 10}}\nseeds: [7, 8]\nanalysis: {from: 3, blocks: 4}\n"),
+                " analysis: {from: 10}}\nseeds: [7, 8]\nanalysis: {from: 3, blocks: 4, yield_bins: 8, yield_min_count: 4,"
+                " yield_plateau_bins: 1, max_fixed_fraction: 0.01}\n"),
       "s.yaml");
   ASSERT_EQ(sp.members.size(), 2u);
   EXPECT_EQ(sp.members[1].name, "slow_seed8");
   EXPECT_EQ(sp.members[1].analysis.t_from, 10);   // the member's analysis key wins
   EXPECT_EQ(sp.members[1].analysis.blocks, 4u);   // the sweep's others stay
+  EXPECT_EQ(sp.members[1].analysis.yield.nbins, 8u);
+  EXPECT_EQ(sp.members[1].analysis.yield.min_count, 4u);
+  EXPECT_EQ(sp.members[1].analysis.yield.plateau_bins, 1u);
+  EXPECT_DOUBLE_EQ(sp.members[1].analysis.rheology.max_fixed_fraction, 0.01);
   const Scene sc = load_scene_text(member_scene_text(sp, sp.members[1]), "m");
   EXPECT_DOUBLE_EQ(sc.drive_shear_rate, 0.05);
   EXPECT_DOUBLE_EQ(sc.duration, 20);
@@ -94,6 +99,8 @@ TEST(SweepSpec, ErrorsNameTheMemberAndTheKey) {
   EXPECT_NE(m.find("vary"), std::string::npos) << m;
   m = error_of(with_base("vary: {drive.mean_shear_rate: [0.1]}\njobz: 2\n"));
   EXPECT_NE(m.find("jobz"), std::string::npos) << m;
+  m = error_of(with_base("vary: {drive.mean_shear_rate: [0.1]}\nanalysis: {max_fixed_fraction: 1.5}\n"));
+  EXPECT_NE(m.find("max_fixed_fraction"), std::string::npos) << m;
   m = error_of("sweep: s\nscene: embedded:nope\nvary: {a: [1]}\n");
   EXPECT_NE(m.find("no embedded scene 'nope'"), std::string::npos) << m;
 }
