@@ -8,5 +8,6 @@ description: >-
   layer (where mu falls below 0.1 at small Pe), the momentum balance and the flux.
 sizes:
   ci: {scene: scene_ci.yaml, seeds: [11, 12, 13]}
+  paper: {scene: scene_paper.yaml, seeds: [11]}
 # From t = 200: the flux settles by t ~ 180 after the start-up overshoot.
 analysis: {from: 200, axes: z, width: 0.5, blocks: 10, resamples: 200}
