@@ -29,8 +29,9 @@ void read_analysis_options(const MapReader& a, AnalyzeOptions& o) {
   o.yield.plateau_bins =
       std::size_t(a.positive_or<std::int64_t>("yield_plateau_bins", std::int64_t(o.yield.plateau_bins)));
   // A cell with more of its density from glued grains is wall, not flow (RheologyOptions).
-  o.rheology.max_fixed_fraction = a.positive_or<double>("max_fixed_fraction", o.rheology.max_fixed_fraction);
-  if (o.rheology.max_fixed_fraction > 1) throw a.error("max_fixed_fraction", "a share of the density: at most 1");
+  o.rheology.max_fixed_fraction = a.optional<double>("max_fixed_fraction", o.rheology.max_fixed_fraction);
+  if (!(o.rheology.max_fixed_fraction >= 0 && o.rheology.max_fixed_fraction <= 1))
+    throw a.error("max_fixed_fraction", "a share of the density, from 0 to 1");
   if (a.has("drum") && !a.has_map("drum")) {
     if (a.required<std::string>("drum") != "scene")
       throw a.error("drum", "expected 'scene' (the drum of the scene that is analysed) or {center: [x, z], radius: R}");

@@ -69,7 +69,8 @@ CLI::App* add_analyze_command(CLI::App& app, AnalyzeCommand& c) {
       ->check(CLI::PositiveNumber);
   a->add_option("--max-fixed-fraction", o.rheology.max_fixed_fraction,
                 "cells with more of their density from glued grains are wall, not flow")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1.0));
   a->add_option("--drum", c.drum, "a rotating drum about y: axis x, axis z and radius; adds the angle of repose and "
                                   "the profiles across the flowing layer (use with --axes xz)")
       ->expected(3);

@@ -178,6 +178,9 @@ TEST(Pipeline, CommandWritesFieldsAndDocumentedSummary) {
 
   // Bad input: exit code 2 and a message.
   EXPECT_EQ(WEXITSTATUS(std::system((bin + " analyze " + h5 + " --yield-bins 0 -o " + dir + " > /dev/null 2>&1").c_str())), 2);
+  EXPECT_EQ(
+      WEXITSTATUS(std::system((bin + " analyze " + h5 + " --max-fixed-fraction 1.5 -o " + dir + " > /dev/null 2>&1").c_str())),
+      2);
   EXPECT_EQ(WEXITSTATUS(std::system((bin + " analyze /nonexistent.h5 -o " + dir + " > /dev/null 2>&1").c_str())), 2);
   EXPECT_EQ(WEXITSTATUS(std::system((bin + " analyze " + h5 + " --axes q -o " + dir + " > /dev/null 2>&1").c_str())), 2);
   EXPECT_EQ(WEXITSTATUS(std::system((bin + " analyze " + h5 + " --axes y -o " + dir + " > /dev/null 2>&1").c_str())), 2);

@@ -74,19 +74,26 @@ TEST_P(ShippedRegime, PassesAtCiSize) {
 INSTANTIATE_TEST_SUITE_P(Golden, ShippedRegime, ::testing::ValuesIn(shipped_regimes()),
                          [](const ::testing::TestParamInfo<std::string>& i) { return i.param; });
 
+// A fluid scene's density ratio s = rho_p / rho_f and Galileo number Ga = sqrt((s - 1) |g| d^3) / nu,
+// d the mean diameter of its generated grains.
+struct DensityRatioAndGalileo {
+  double s = 0, ga = 0;
+};
+DensityRatioAndGalileo density_ratio_and_galileo(const Scene& sc) {
+  const double s = sc.particles.density / sc.fluid->density, d = sc.particles.generate->mean_diameter;
+  return {s, std::sqrt((s - 1) * sc.gravity->norm() * d * d * d) / sc.fluid->nu()};
+}
+
 TEST(Golden, EachTransportRegimeRunsTheTableIIRegimeItIsNamedFor) {
-  // transport_<regime>: s = rho_p / rho_f and Ga = sqrt((s - 1) |g| d^3) / nu of its CI scene
-  // (d the mean diameter) fall in the Table II regime of its name, spaces and hyphens as
+  // transport_<regime>: s and Ga of its CI scene fall in the Table II regime of its name, spaces and hyphens as
   // underscores. A wrong viscosity or density in a scene (the regime's only inputs) fails here.
   int transport = 0;
   for (const std::string& name : shipped_regimes()) {
     if (name.rfind("transport_", 0) != 0) continue;
     ++transport;
     const Scene sc = load_scene_file(std::string(DEMCHECK_SOURCE_DIR) + "/golden/" + name + "/scene_ci.yaml");
-    ASSERT_TRUE(sc.fluid && sc.gravity) << name;
-    ASSERT_TRUE(sc.particles.generate) << name;
-    const double s = sc.particles.density / sc.fluid->density, d = sc.particles.generate->mean_diameter;
-    const double ga = std::sqrt((s - 1) * sc.gravity->norm() * d * d * d) / sc.fluid->nu();
+    ASSERT_TRUE(sc.fluid && sc.gravity && sc.particles.generate) << name;
+    const auto [s, ga] = density_ratio_and_galileo(sc);
     std::string regime = transport_regime(s, ga);
     std::replace(regime.begin(), regime.end(), ' ', '_');
     std::replace(regime.begin(), regime.end(), '-', '_');
@@ -96,7 +103,7 @@ TEST(Golden, EachTransportRegimeRunsTheTableIIRegimeItIsNamedFor) {
 }
 
 TEST(Golden, EachGravityFlowOfTheSweepIsTheTableS1RowItIsNamedFor) {
-  // GaX_aY: Ga = sqrt((s - 1) |g| d^3) / nu and alpha = atan(g_x / -g_z) of the member's scene are
+  // GaX_aY: Ga and alpha = atan(g_x / -g_z) of the member's scene are
   // X and Y (to the 6 digits the file gives), s = 2000, and alpha lies in Table S1's range for that
   // Ga: from the row's flow threshold up to 60 degrees.
   const std::map<int, double> threshold = {{2, 51}, {5, 48}, {10, 42}, {20, 36}, {50, 33}, {100, 30}};
@@ -107,8 +114,7 @@ TEST(Golden, EachGravityFlowOfTheSweepIsTheTableS1RowItIsNamedFor) {
     ASSERT_TRUE(sc.fluid && sc.gravity && sc.particles.generate) << m.name;
     int ga_name = 0, alpha_name = 0;
     ASSERT_EQ(std::sscanf(m.name.c_str(), "Ga%d_a%d", &ga_name, &alpha_name), 2) << m.name;
-    const double s = sc.particles.density / sc.fluid->density, d = sc.particles.generate->mean_diameter;
-    const double ga = std::sqrt((s - 1) * sc.gravity->norm() * d * d * d) / sc.fluid->nu();
+    const auto [s, ga] = density_ratio_and_galileo(sc);
     const double alpha = std::atan2(sc.gravity->x(), -sc.gravity->z()) * 180 / M_PI;
     EXPECT_NEAR(s, 2000, 1e-9) << m.name;
     EXPECT_NEAR(ga, ga_name, 1e-5 * ga_name) << m.name;
