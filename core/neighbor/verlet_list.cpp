@@ -2,10 +2,15 @@
 #include "core/neighbor/verlet_list.hpp"
 
 #include <algorithm>
+#include <cfloat>
 #include <cmath>
 #include <unordered_map>
 
 #include "core/util/threads.hpp"
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
 
 namespace demcheck {
 
@@ -72,24 +77,58 @@ void VerletList::build(const Box& box, const std::vector<Vec3>& x, const std::ve
 namespace {
 // The largest displacement since `ref` (and the largest radius): in the sheared frame when s != 0,
 // u_i = x_i - ref_i - s (ref_i.z - zc) e_x. NaN or infinite positions give infinity. max is
-// exact, so the split loop gives the serial answer.
+// exact, so any order of the terms (the split loop's, or the vector lanes of the plain one) gives
+// the same answer. The plain loop runs every step over every particle: it reads raw doubles and
+// keeps no branch, so the compiler vectorises it (a NaN fails d2 <= DBL_MAX, which max() would
+// skip).
+struct Reach {
+  double max2 = 0, rmax = 0;
+  bool broken = false;
+};
+Reach largest_range(const double* x, const double* ref, const double* radius, std::size_t lo, std::size_t hi,
+                    double s, double zc) {
+  double max2 = 0, rm = 0;
+  unsigned bad = 0;
+  for (std::size_t i = lo; i < hi; ++i) {
+    const double ux = (x[3 * i] - ref[3 * i]) - s * (ref[3 * i + 2] - zc);
+    const double uy = x[3 * i + 1] - ref[3 * i + 1], uz = x[3 * i + 2] - ref[3 * i + 2];
+    const double d2 = (ux * ux + uy * uy) + uz * uz;
+    bad |= !(d2 <= DBL_MAX);
+    max2 = d2 > max2 ? d2 : max2;
+    rm = radius[i] > rm ? radius[i] : rm;
+  }
+  return {max2, rm, bad != 0};
+}
 void largest_displacement(const std::vector<Vec3>& x, const std::vector<Vec3>& ref, const std::vector<double>& radius,
                           double s, double zc, double& umax, double& rmax) {
-  double max2 = 0, rm = 0;
-  bool broken = false;  // max(a, NaN) would keep a and skip a broken particle
+  static_assert(sizeof(Vec3) == 3 * sizeof(double), "Vec3 rows are three packed doubles");
+  const double *px = x.data()->data(), *pr = ref.data()->data();
+  const std::size_t n = x.size();
+  Reach all;
+  if (!split_loop(n)) {
+    all = largest_range(px, pr, radius.data(), 0, n, s, zc);
+  } else {
+    double max2 = 0, rm = 0;
+    bool broken = false;
 #ifdef _OPENMP
-#pragma omp parallel for schedule(static) reduction(max : max2, rm) reduction(|| : broken) if (split_loop(x.size()))
+#pragma omp parallel reduction(max : max2, rm) reduction(|| : broken)
 #endif
-  for (std::size_t i = 0; i < x.size(); ++i) {
-    Vec3 u = x[i] - ref[i];
-    u.x() -= s * (ref[i].z() - zc);
-    const double d2 = u.squaredNorm();
-    if (!std::isfinite(d2)) broken = true;
-    else max2 = std::max(max2, d2);
-    rm = std::max(rm, radius[i]);
+    {
+      std::size_t lo = 0, hi = n;
+#ifdef _OPENMP
+      const std::size_t nt = static_cast<std::size_t>(omp_get_num_threads()), t = static_cast<std::size_t>(omp_get_thread_num());
+      lo = n * t / nt;
+      hi = n * (t + 1) / nt;
+#endif
+      const Reach mine = largest_range(px, pr, radius.data(), lo, hi, s, zc);
+      max2 = std::max(max2, mine.max2);
+      rm = std::max(rm, mine.rmax);
+      broken = broken || mine.broken;
+    }
+    all = {max2, rm, broken};
   }
-  umax = broken ? INFINITY : std::sqrt(max2);
-  rmax = rm;
+  umax = all.broken ? INFINITY : std::sqrt(all.max2);
+  rmax = all.rmax;
 }
 }  // namespace
 
