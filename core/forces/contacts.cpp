@@ -333,23 +333,28 @@ class ContactLoop final : public ContactForces {
       Wall& wall = sys.walls[w];
       wall.force.setZero();
       Vec3* hist = Tangential::kHasHistory ? sys.wall_history[w].data() : nullptr;
-      const bool split = !collect && split_loop(n);
+      const auto eval = [&](std::size_t i, Deepest& best) {
+        wall_live_[i] = p.is_free(i) && eval_wall_contact(sys, wall, i, hist, wall_buf_[i]);
+        if (wall_live_[i]) best.offer(wall_buf_[i].depth, base + w * n + i);
+      };
+      if (collect || !split_loop(n)) {
+        // A plain loop: an OpenMP region whose if() is false still calls its body out of line.
+        for (std::size_t i = 0; i < n; ++i) eval(i, deepest);
+      } else {
 #ifdef _OPENMP
-#pragma omp parallel if (split)
+#pragma omp parallel
 #endif
-      {
-        Deepest mine;
+        {
+          Deepest mine;
 #ifdef _OPENMP
 #pragma omp for schedule(static) nowait
 #endif
-        for (std::size_t i = 0; i < n; ++i) {
-          wall_live_[i] = p.is_free(i) && eval_wall_contact(sys, wall, i, hist, wall_buf_[i]);
-          if (wall_live_[i]) mine.offer(wall_buf_[i].depth, base + w * n + i);
-        }
+          for (std::size_t i = 0; i < n; ++i) eval(i, mine);
 #ifdef _OPENMP
 #pragma omp critical(demcheck_deepest)
 #endif
-        deepest.merge(mine);
+          deepest.merge(mine);
+        }
       }
       for (std::size_t i = 0; i < n; ++i) {
         if (!wall_live_[i]) continue;
