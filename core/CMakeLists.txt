@@ -50,6 +50,15 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${DEMCHECK_EMBEDD
              ${DEMCHECK_GOLDEN_CI_SCENES} ${DEMCHECK_EMBEDDED_SWEEPS} ${DEMCHECK_REPORT_SCRIPTS})
 
 add_library(demcheck_core STATIC ${DEMCHECK_CORE_SOURCES} ${_emb})
+# The contact pass instantiates four loops (normal x tangential law) in one file. Past GCC's
+# default inlining budgets it leaves Eigen's 3-vector kernels and the box and wall helpers out of
+# line in them (perf on the drum: an out-of-line Eigen assignment loop took 12 % of the step, and
+# the step ran 0.88x as fast). Larger budgets for this file alone; the arithmetic, and so every
+# trajectory, is the same bits (-ffp-contract=off fixes the contraction). docs/benchmarks.md.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/forces/contacts.cpp PROPERTIES COMPILE_OPTIONS
+    "--param=max-inline-insns-single=1000;--param=max-inline-insns-auto=200;--param=inline-unit-growth=400;--param=large-function-growth=800;--param=large-stack-frame-growth=2000")
+endif()
 add_dependencies(demcheck_core demcheck_git_revision)
 target_include_directories(demcheck_core PUBLIC ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
 target_include_directories(demcheck_core SYSTEM PUBLIC ${HDF5_INCLUDE_DIRS})

@@ -25,22 +25,25 @@ class ContactLoop final : public ContactForces {
     if (!sys.list.near_current())
       sys.list.refresh_near(sys.box, sys.particles.x, sys.particles.radius,
                             Tangential::kHasHistory ? &sys.pair_history : nullptr);
-    const auto& pairs = sys.list.pairs();
     Vec3* hist = Tangential::kHasHistory ? sys.pair_history.data() : nullptr;
     Deepest deepest;
     if (collect || !split_loop(sys.particles.size())) {
       Particles& p = sys.particles;
+      cache_near(sys);
       const std::size_t m = overlapping(sys, hist);
       const Box& box = sys.box;
       for (std::size_t t = 0; t < m; ++t) {
         const std::size_t k = touch_[t];
-        const std::size_t i = pairs[k].first, j = pairs[k].second;
+        const NearPair& q = near_pairs_[touch_slot_[t]];
+        const PairConst& pc = near_const_[touch_slot_[t]];
+        if (pc.glued) continue;  // two glued grains: internal to a rigid wall
+        const std::size_t i = q.i, j = q.j;
         int kz = 0;
         const Vec3 d = box.separation(p.x[i], p.x[j], kz);
         Vec3 dummy = Vec3::Zero();
         PairForce c;
-        if (!eval_touching(sys, i, j, d, kz, hist ? hist[k] : dummy, c)) continue;
-        deepest.offer(c.depth, k);
+        eval_touching(sys, i, j, d, kz, pc, hist ? hist[k] : dummy, c);
+        deepest.offer_overlap(c.delta, pc.r_min, k);
         p.f[i] += c.force;
         p.f[j] -= c.force;
         if (Tangential::kHasHistory) {
@@ -110,6 +113,13 @@ class ContactLoop final : public ContactForces {
         order = at;
       }
     }
+    // offer(delta / r_min, at), with the division only where it can win: delta / r_min rounds
+    // to at least `ratio` only if delta >= ratio r_min (1 - 2^-52), so the margin 1e-12 skips
+    // no candidate (and a NaN, which offer() would not take either, is skipped).
+    void offer_overlap(double delta, double r_min, std::size_t at) {
+      if (!(delta >= ratio * r_min * (1.0 - 1e-12))) return;
+      offer(delta / r_min, at);
+    }
     void merge(const Deepest& o) { offer(o.ratio, o.order); }
     System::Deepest resolve(const System& sys) const {
       if (!(ratio > 0)) return System::Deepest{};
@@ -120,6 +130,26 @@ class ContactLoop final : public ContactForces {
       return {ratio, p.id[at % n], -1 - static_cast<std::int64_t>(at / n)};
     }
   };
+
+  // Each near pair's particles and sum of radii (what the overlap test reads, in one sequential
+  // array) and its PairConst, rebuilt whenever near() changes: a refilter every few tens of steps.
+  struct NearPair {
+    std::uint32_t i, j;
+    double rs;
+  };
+  void cache_near(const System& sys) {
+    if (near_cache_version_ == sys.list.near_version() && near_pairs_.size() == sys.list.near().size()) return;
+    const auto& pairs = sys.list.pairs();
+    const auto& near = sys.list.near();
+    near_pairs_.resize(near.size());
+    near_const_.resize(near.size());
+    for (std::size_t t = 0; t < near.size(); ++t) {
+      const std::size_t i = static_cast<std::size_t>(pairs[near[t]].first), j = static_cast<std::size_t>(pairs[near[t]].second);
+      near_const_[t] = pair_const(sys.particles, i, j);
+      near_pairs_[t] = {static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j), near_const_[t].rs};
+    }
+    near_cache_version_ = sys.list.near_version();
+  }
 
   // The near pairs (VerletList::near: all that can touch) that overlap, in ascending order, into
   // touch_[0, m); the histories of pairs that stopped touching are cleared. Most near pairs do not
@@ -132,17 +162,21 @@ class ContactLoop final : public ContactForces {
     const auto& near = sys.list.near();
     const Box& box = sys.box;
     const Vec3* x = sys.particles.x.data();
-    const double* rad = sys.particles.radius.data();
     const double hx = box.periodic[0] ? 0.5 * box.length.x() : INFINITY;
     const double hy = box.periodic[1] ? 0.5 * box.length.y() : INFINITY;
     const double hz = box.periodic[2] ? 0.5 * box.length.z() : INFINITY;
     prev_touch_.swap(touch_);
     std::swap(prev_touched_, touched_);
-    if (touch_.size() < near.size()) touch_.resize(near.size());  // grown only: no zero fill each step
+    if (touch_.size() < near.size()) {  // grown only: no zero fill each step
+      touch_.resize(near.size());
+      touch_slot_.resize(near.size());
+    }
     std::uint32_t* out = touch_.data();
+    std::uint32_t* slot = touch_slot_.data();
+    const NearPair* q = near_pairs_.data();
     std::size_t m = 0;
-    for (const std::uint32_t k : near) {
-      const std::size_t i = static_cast<std::size_t>(pairs[k].first), j = static_cast<std::size_t>(pairs[k].second);
+    for (std::size_t t = 0; t < near.size(); ++t) {
+      const std::size_t i = q[t].i, j = q[t].j;
       double dx = x[i].x() - x[j].x(), dy = x[i].y() - x[j].y(), dz = x[i].z() - x[j].z();
       if (std::fabs(dz) > hz || std::fabs(dx) > hx || std::fabs(dy) > hy) {
         const Vec3 d = box.separation(x[i], x[j]);
@@ -150,8 +184,9 @@ class ContactLoop final : public ContactForces {
         dy = d.y();
         dz = d.z();
       }
-      const double rs = rad[i] + rad[j];
-      out[m] = k;
+      const double rs = q[t].rs;
+      out[m] = near[t];
+      slot[m] = static_cast<std::uint32_t>(t);
       m += ((dx * dx + dy * dy) + dz * dz >= rs * rs) ? 0 : 1;
     }
     touched_ = m;
@@ -183,35 +218,54 @@ class ContactLoop final : public ContactForces {
     }
   }
 
+  // What a pair's evaluation needs of its two particles alone (fixed while they are: cached per
+  // near pair by cache_near), each computed by one expression, so that the cached and the direct
+  // path give the same bits.
+  struct PairConst {
+    double rs, r_eff, m_eff, r_min;
+    bool glued;  // both glued: internal to a rigid wall, never evaluated
+  };
+  static PairConst pair_const(const Particles& p, std::size_t i, std::size_t j) {
+    PairConst c;
+    c.rs = p.radius[i] + p.radius[j];
+    const bool fi = p.is_free(i), fj = p.is_free(j);
+    c.glued = !fi && !fj;
+    c.r_eff = p.radius[i] * p.radius[j] / c.rs;
+    c.m_eff = (fi && fj) ? p.mass[i] * p.mass[j] / (p.mass[i] + p.mass[j]) : (fi ? p.mass[i] : p.mass[j]);
+    c.r_min = std::min(p.radius[i], p.radius[j]);
+    return c;
+  }
+
   // The pair (i, j) with tangential history xi: false (and xi cleared) when the particles do not
   // touch or are both glued, else its contribution in `out`.
   bool eval_pair(const System& sys, std::size_t i, std::size_t j, Vec3& xi, PairForce& out) const {
     const Particles& p = sys.particles;
     int kz = 0;
     const Vec3 d = sys.box.separation(p.x[i], p.x[j], kz);
-    const double rs = p.radius[i] + p.radius[j];
-    if (d.squaredNorm() >= rs * rs) {
+    const PairConst pc = pair_const(p, i, j);
+    if (d.squaredNorm() >= pc.rs * pc.rs) {
       if (Tangential::kHasHistory) xi.setZero();
       return false;
     }
-    return eval_touching(sys, i, j, d, kz, xi, out);
+    if (pc.glued) return false;
+    eval_touching(sys, i, j, d, kz, pc, xi, out);
+    out.depth = out.delta / pc.r_min;
+    return true;
   }
 
-  // The same for a pair known to overlap: d its separation i - j, kz the z image crossed.
-  bool eval_touching(const System& sys, std::size_t i, std::size_t j, const Vec3& d, int kz, Vec3& xi,
-                     PairForce& out) const {
+  // The same for a pair known to overlap, not both glued: d its separation i - j, kz the z image
+  // crossed. Fills all of `out` but its depth.
+  void eval_touching(const System& sys, std::size_t i, std::size_t j, const Vec3& d, int kz, const PairConst& pc,
+                     Vec3& xi, PairForce& out) const {
     const Particles& p = sys.particles;
-    const double rs = p.radius[i] + p.radius[j];
     const double r2 = d.squaredNorm();
-    const bool fi = p.is_free(i), fj = p.is_free(j);
-    if (!fi && !fj) return false;  // two glued grains: internal to a rigid wall
     const double r = std::sqrt(r2);
     ContactState s;
     s.n = d / r;
-    s.delta = rs - r;
+    s.delta = pc.rs - r;
     s.dt = sys.dt;
-    s.r_eff = p.radius[i] * p.radius[j] / rs;
-    s.m_eff = (fi && fj) ? p.mass[i] * p.mass[j] / (p.mass[i] + p.mass[j]) : (fi ? p.mass[i] : p.mass[j]);
+    s.r_eff = pc.r_eff;
+    s.m_eff = pc.m_eff;
     const Vec3 image_v = Vec3(kz * sys.box.le_velocity(), 0.0, 0.0);
     const Vec3 spin_h = p.radius[i] * p.omega[i] + p.radius[j] * p.omega[j];
     s.v_incr = p.v[i] - p.v[j] - image_v - spin_h.cross(s.n);
@@ -230,8 +284,6 @@ class ContactLoop final : public ContactForces {
     if (Tangential::kHasHistory) out.nxf = s.n.cross(ft);
     out.d = d;
     out.delta = s.delta;
-    out.depth = s.delta / std::min(p.radius[i], p.radius[j]);
-    return true;
   }
 
   // The threaded pair pass, one parallel region: evaluate the near pairs into buf_ (one slot per
@@ -427,6 +479,10 @@ class ContactLoop final : public ContactForces {
   // Scratch of the threaded and wall passes (kept between steps to avoid reallocating).
   std::vector<PairForce> buf_, wall_buf_;
   std::vector<std::uint8_t> live_, wall_live_;
+  std::vector<NearPair> near_pairs_;  // cache_near
+  std::vector<PairConst> near_const_;
+  std::uint64_t near_cache_version_ = ~std::uint64_t{0};
+  std::vector<std::uint32_t> touch_slot_;  // the near() slot of each touch_ entry, this step
   std::vector<std::uint32_t> touch_, prev_touch_;  // overlapping near pairs, this step and the last,
   std::size_t touched_ = 0, prev_touched_ = 0;      // in their first touched_ and prev_touched_ slots
   std::uint64_t touch_version_ = ~std::uint64_t{0};  // list version touch_ indexes
