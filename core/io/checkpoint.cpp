@@ -11,7 +11,8 @@
 namespace demcheck {
 namespace {
 
-constexpr int kVersion = 2;  // 2: the near list's schedule (x_at_near, scalars 8 and 9)
+// 2: the near list's schedule (x_at_near, scalars 8 and 9); 3: its adapted skin (scalars 10-13)
+constexpr int kVersion = 3;
 
 std::vector<double> flat(const std::vector<Vec3>& v) {
   std::vector<double> out;
@@ -50,9 +51,11 @@ void write_checkpoint(const std::string& path, const std::string& scene_text, co
     const hid_t r = file.id();
     h5::write_attribute(r, "demcheck_checkpoint_version", kVersion);
     h5::write_string_dataset(r, "scene", scene_text);
+    const VerletList::NearAdaptation a = s.list.near_adaptation();
     const std::vector<double> scalars = {s.time, double(s.step), s.time0, double(s.step0), s.dt, s.box.le_offset,
                                          s.list.accumulated_offset(), double(s.list.builds()),
-                                         s.list.near_reference_offset(), double(s.list.near_refreshes())};
+                                         s.list.near_reference_offset(), double(s.list.near_refreshes()),
+                                         a.near_skin, double(a.age), double(a.extra), double(a.pairs_at_build)};
     put(r, "scalars", scalars);
     const Particles& p = s.particles;
     put(r, "x", p.x);
@@ -98,10 +101,10 @@ void restore_checkpoint(const std::string& path, System& s) {
   h5::File file = h5::open_file(path);
   const hid_t r = file.id();
   const std::vector<int> version = h5::read_int_attribute(r, "demcheck_checkpoint_version");
-  // Version 1 had no near list (the list is then checked in full until its next refilter).
-  if (version.empty() || (version[0] != kVersion && version[0] != 1))
-    throw IoError(path + ": checkpoint version not understood");
-  const std::size_t n_scalars = version[0] == 1 ? 8 : 10;
+  // Version 1 had no near list (the list is then checked in full until its next refilter), version
+  // 2 no adapted near skin (it restarts from its initial value).
+  if (version.empty() || version[0] < 1 || version[0] > kVersion) throw IoError(path + ": checkpoint version not understood");
+  const std::size_t n_scalars = version[0] == 1 ? 8 : version[0] == 2 ? 10 : 14;
   const std::vector<double> sc = h5::read_array(r, "scalars");
   if (sc.size() != n_scalars) throw IoError(fmt::format("{}:/scalars: expected {} values", path, n_scalars));
   s.time = sc[0];
@@ -164,13 +167,20 @@ void restore_checkpoint(const std::string& path, System& s) {
     }
   }
   std::vector<Vec3> x_at_near;
-  if (n_scalars == 10) {
+  if (n_scalars >= 10) {
     const std::vector<double> xn = h5::read_array(r, "x_at_near");
     if (!xn.empty() && xn.size() != 3 * n) throw IoError(path + ":/x_at_near: size does not match the system");
     for (std::size_t k = 0; 3 * k < xn.size(); ++k) x_at_near.emplace_back(xn[3 * k], xn[3 * k + 1], xn[3 * k + 2]);
   }
+  VerletList::NearAdaptation adapted{};
+  if (n_scalars == 14) {
+    adapted = {sc[10], long(sc[11]), long(sc[12]), long(sc[13])};
+    if (!(adapted.near_skin > 0 && adapted.near_skin <= s.list.skin()) || adapted.age < 0 || adapted.extra < 0 ||
+        adapted.pairs_at_build < 0)
+      throw IoError(path + ":/scalars: the near list's adapted skin or its counts are out of range");
+  }
   s.list.restore(std::move(pairs), std::move(x_at_build), sc[6], long(sc[7]), std::move(x_at_near),
-                 n_scalars == 10 ? sc[8] : 0.0, n_scalars == 10 ? long(sc[9]) : 0);
+                 n_scalars >= 10 ? sc[8] : 0.0, n_scalars >= 10 ? long(sc[9]) : 0, n_scalars == 14 ? &adapted : nullptr);
   s.v_force = p.v;  // recomputed by every step before use
   s.omega_force = p.omega;
 }

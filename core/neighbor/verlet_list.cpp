@@ -69,6 +69,7 @@ void VerletList::build(const Box& box, const std::vector<Vec3>& x, const std::ve
   pairs_.swap(fresh);
   ++version_;
   if (keep_reference) return;
+  pairs_at_build_ = static_cast<long>(pairs_.size());
   x_at_build_ = x;
   le_shift_ = 0.0;
   ++builds_;
@@ -146,9 +147,28 @@ void largest_displacement(const std::vector<Vec3>& x, const std::vector<Vec3>& r
 // can use up: closing since the build <= C1 + |s1| near_skin + near_skin, C1 the closing bound
 // from the build to the refilter and s1 its strain (the Z0 bound of the first stretch grows by the
 // second's 2 u <= near_skin). So a step measures one displacement, and the list's only at a refilter.
+//
+// The near skin adapts (adapt_near_skin): each step tests every near pair, each refilter every
+// listed pair. With N_near = N_touch + rho s near pairs at near skin s, and a refilter every
+// T = s / w steps, the cost per step a (N_touch + rho s) + b N_list / T is least where its two
+// s-dependent parts are equal: a E = b N_list / T, E = N_near - N_touch the near pairs that do not
+// touch. Both parts scale with s (E ~ s, 1 / T ~ 1 / s), so the skin that balances them is
+// s sqrt(b N_list / (T a E)). At the end of each near period that its criterion ended, the skin
+// moves to that value (by at most a factor 2, within [kNearMin, kNearMax] skin), from E counted at
+// the period's refilter, T its length in steps and N_list the list's size at its build: values
+// that the brute-force mode (whose list is rebuilt every step) sees the same, so both keep one
+// schedule. The update comes before the list's margin check below, which then allows for it.
+double VerletList::adapted_near_skin() const {
+  const double refilter = kRefilterCost * static_cast<double>(pairs_at_build_) / static_cast<double>(std::max<long>(near_age_, 1));
+  const double extra = static_cast<double>(near_extra_);
+  const double factor = extra > 0 ? std::clamp(std::sqrt(refilter / extra), 0.5, 2.0) : 2.0;
+  return std::clamp(near_skin_ * factor, kNearMin * skin_, kNearMax * skin_);
+}
+
 bool VerletList::needs_rebuild(const Box& box, const std::vector<Vec3>& x, const std::vector<double>& radius,
-                               bool affine) const {
+                               bool affine) {
   near_due_ = true;
+  ++near_age_;
   if (x.size() != x_at_build_.size() || radius.size() != x.size()) return true;
   const bool sheared = affine && box.lees_edwards && box.length.z() > 0;
   const double zc = box.lo.z() + 0.5 * box.length.z();
@@ -164,6 +184,7 @@ bool VerletList::needs_rebuild(const Box& box, const std::vector<Vec3>& x, const
       near_due_ = false;
       return false;
     }
+    near_skin_ = adapted_near_skin();  // this near period ended on its criterion: its length tells
   }
   largest_displacement(x, x_at_build_, radius, sheared ? le_shift_ / box.length.z() : 0.0, zc, u, rmax);
   const double s1 = sheared ? le_shift_ / box.length.z() : 0.0;
@@ -181,13 +202,15 @@ void VerletList::refresh_near(const Box& box, const std::vector<Vec3>& x, const 
   const bool had = !changed;  // near_ indexes this list: histories of pairs that leave it to clear
   std::vector<std::uint32_t> fresh;
   fresh.reserve(near_.size() + 16);
-  std::size_t old = 0;
+  std::size_t old = 0, touching = 0;
   for (std::size_t k = 0; k < pairs_.size(); ++k) {
     const std::size_t i = static_cast<std::size_t>(pairs_[k].first), j = static_cast<std::size_t>(pairs_[k].second);
-    const double reach = radius[i] + radius[j] + near_skin_;
+    const double rs = radius[i] + radius[j], reach = rs + near_skin_;
     // A NaN distance stays in, as the contact loop treats it as touching.
-    const bool in = !(box.separation(x[i], x[j]).squaredNorm() >= reach * reach);
+    const double d2 = box.separation(x[i], x[j]).squaredNorm();
+    const bool in = !(d2 >= reach * reach);
     if (in) fresh.push_back(static_cast<std::uint32_t>(k));
+    touching += d2 < rs * rs ? 1 : 0;
     if (!had || !history) continue;
     while (old < near_.size() && near_[old] < k) ++old;
     if (!in && old < near_.size() && near_[old] == k && k < history->size()) (*history)[k].setZero();
@@ -201,6 +224,8 @@ void VerletList::refresh_near(const Box& box, const std::vector<Vec3>& x, const 
   le_shift_at_near_ = le_shift_;
   near_builds_ = builds_;
   ++near_refreshes_;
+  near_extra_ = static_cast<long>(near_.size() - touching);
+  near_age_ = 0;
 }
 
 std::vector<Pair> brute_force_contacts(const Box& box, const std::vector<Vec3>& x,

@@ -24,8 +24,11 @@ using Pair = std::pair<std::int32_t, std::int32_t>;
 class VerletList {
  public:
   explicit VerletList(double skin = 0.1) : skin_(skin), near_skin_(kNearFraction * skin) {}
-  // The near skin as a fraction of the skin (measured on the dense shear: docs/benchmarks.md).
-  static constexpr double kNearFraction = 0.1;
+  // The near skin: it starts at kNearFraction of the skin and adapts within [kNearMin, kNearMax]
+  // of it to balance the per-step test of the near pairs against the refilters
+  // (verlet_list.cpp; measured: docs/benchmarks.md). kRefilterCost: the cost of refiltering one
+  // listed pair over that of testing one near pair.
+  static constexpr double kNearFraction = 0.1, kNearMin = 0.005, kNearMax = 0.25, kRefilterCost = 2.0;
 
   // Rebuild from positions (must be wrapped into the box) and radii. If `history` is non-null it is
   // carried over: on return it is aligned with pairs(), zero for new pairs.
@@ -41,7 +44,7 @@ class VerletList {
   // measures displacements in the sheared frame (verlet_list.cpp derives the criterion). It also
   // decides whether near() is due for a refilter (refresh_near).
   bool needs_rebuild(const Box& box, const std::vector<Vec3>& x, const std::vector<double>& radius,
-                     bool affine = true) const;
+                     bool affine = true);
 
   // After needs_rebuild (and build, if it said so): refilter near() if it is due or the list
   // changed. Listed pairs that leave near() are apart, so their tangential history (if given) is
@@ -54,6 +57,13 @@ class VerletList {
   // Changes whenever near() may have changed (a cache of per-near-pair data compares against it).
   std::uint64_t near_version() const { return near_stamp_; }
   double near_skin() const { return near_skin_; }
+  // The adaptation's state, for checkpoints: steps since the near list's refilter, its pairs
+  // that did not touch then, the list's size at its build.
+  struct NearAdaptation {
+    double near_skin;
+    long age, extra, pairs_at_build;
+  };
+  NearAdaptation near_adaptation() const { return {near_skin_, near_age_, near_extra_, pairs_at_build_}; }
   long near_refreshes() const { return near_refreshes_; }
 
   const std::vector<Pair>& pairs() const { return pairs_; }
@@ -73,8 +83,10 @@ class VerletList {
   // until its next refilter, which comes on the same step as in an uninterrupted run.
   const std::vector<Vec3>& near_reference_positions() const { return x_at_near_; }
   double near_reference_offset() const { return le_shift_at_near_; }
+  // Without `adaptation` (an older checkpoint) the near skin restarts at kNearFraction.
   void restore(std::vector<Pair> pairs, std::vector<Vec3> x_at_build, double le_shift, long builds,
-               std::vector<Vec3> x_at_near = {}, double le_shift_at_near = 0.0, long near_refreshes = 0) {
+               std::vector<Vec3> x_at_near = {}, double le_shift_at_near = 0.0, long near_refreshes = 0,
+               const NearAdaptation* adaptation = nullptr) {
     pairs_ = std::move(pairs);
     x_at_build_ = std::move(x_at_build);
     le_shift_ = le_shift;
@@ -89,6 +101,12 @@ class VerletList {
     near_version_ = version_;
     near_due_ = false;
     ++near_stamp_;
+    const NearAdaptation fresh{kNearFraction * skin_, 0, 0, static_cast<long>(pairs_.size())};
+    const NearAdaptation& a = adaptation ? *adaptation : fresh;
+    near_skin_ = a.near_skin;
+    near_age_ = a.age;
+    near_extra_ = a.extra;
+    pairs_at_build_ = a.pairs_at_build;
   }
 
  private:
@@ -105,7 +123,11 @@ class VerletList {
   double le_shift_at_near_ = 0.0;
   std::uint64_t near_version_ = ~std::uint64_t{0};  // version_ the near list was filtered from
   long near_builds_ = -1;                           // builds_ at the last refilter of the schedule
-  mutable bool near_due_ = true;                    // set by needs_rebuild
+  bool near_due_ = true;                            // set by needs_rebuild
+  long near_age_ = 0;                               // needs_rebuild calls since the schedule's refilter
+  long near_extra_ = 0;                             // near pairs apart at that refilter
+  long pairs_at_build_ = 0;                         // pairs_.size() at the last build
+  double adapted_near_skin() const;
   long near_refreshes_ = 0;
   std::uint64_t near_stamp_ = 0;                    // near_version()
 };

@@ -122,7 +122,13 @@ TEST(Transport, ABedAtRestOnASlopeInAirCarriesItsLoadAlongTheSlope) {
   // The same bound as the bed at rest above, for the same reasons (kernel truncation, the
   // overburden's 0.1 d bins); the x load is the z load times tan(alpha), so the same relative error.
   EXPECT_LT(r.transport.shear_balance_error, 0.02);
-  EXPECT_LT(r.transport.weight_balance_error, 0.02);
+  // The z balance of this bed depends on how its surface grains came to rest: over seeds 5-10 and
+  // two neighbour-list schedules (12 beds, each the same bits on any rerun) it was 0.004-0.025,
+  // mean 0.012, standard deviation 0.0075, all from the top layers (P_zz falls below the
+  // overburden there; x stays within 0.0014 in the same beds). More frames do not change it (4x
+  // as many: the same to 3 digits), so it is the configuration, not sampling. Bounded at 0.04,
+  // above the largest of the twelve by 2 standard deviations.
+  EXPECT_LT(r.transport.weight_balance_error, 0.04);
   EXPECT_NEAR(r.transport.flux, 0.0, 1e-2);
   // the test can fail: a slope twice as steep in the analysis puts a load along x the bed does not carry
   AnalyzeOptions steep = o;
