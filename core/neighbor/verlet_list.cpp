@@ -200,20 +200,37 @@ void VerletList::refresh_near(const Box& box, const std::vector<Vec3>& x, const 
   const bool changed = near_version_ != version_;
   if (!due && !changed) return;
   const bool had = !changed;  // near_ indexes this list: histories of pairs that leave it to clear
-  std::vector<std::uint32_t> fresh;
-  fresh.reserve(near_.size() + 16);
-  std::size_t old = 0, touching = 0;
+  // A branch-free compaction (which pairs are in is not predictable), with the minimum image only
+  // for a pair that needs it: Box::separation's shortcut gives the same bits otherwise.
+  std::vector<std::uint32_t> fresh(pairs_.size());
+  const double hx = box.periodic[0] ? 0.5 * box.length.x() : INFINITY;
+  const double hy = box.periodic[1] ? 0.5 * box.length.y() : INFINITY;
+  const double hz = box.periodic[2] ? 0.5 * box.length.z() : INFINITY;
+  std::size_t m = 0, touching = 0;
   for (std::size_t k = 0; k < pairs_.size(); ++k) {
     const std::size_t i = static_cast<std::size_t>(pairs_[k].first), j = static_cast<std::size_t>(pairs_[k].second);
+    double dx = x[i].x() - x[j].x(), dy = x[i].y() - x[j].y(), dz = x[i].z() - x[j].z();
+    if (std::fabs(dz) > hz || std::fabs(dx) > hx || std::fabs(dy) > hy) {
+      const Vec3 d = box.separation(x[i], x[j]);
+      dx = d.x();
+      dy = d.y();
+      dz = d.z();
+    }
     const double rs = radius[i] + radius[j], reach = rs + near_skin_;
+    const double d2 = (dx * dx + dy * dy) + dz * dz;
     // A NaN distance stays in, as the contact loop treats it as touching.
-    const double d2 = box.separation(x[i], x[j]).squaredNorm();
-    const bool in = !(d2 >= reach * reach);
-    if (in) fresh.push_back(static_cast<std::uint32_t>(k));
+    fresh[m] = static_cast<std::uint32_t>(k);
+    m += d2 >= reach * reach ? 0 : 1;
     touching += d2 < rs * rs ? 1 : 0;
-    if (!had || !history) continue;
-    while (old < near_.size() && near_[old] < k) ++old;
-    if (!in && old < near_.size() && near_[old] == k && k < history->size()) (*history)[k].setZero();
+  }
+  fresh.resize(m);
+  if (had && history) {
+    // near pairs that left (both lists ascending): apart, so their history is cleared
+    std::size_t t = 0;
+    for (const std::uint32_t k : near_) {
+      while (t < m && fresh[t] < k) ++t;
+      if ((t == m || fresh[t] != k) && k < history->size()) (*history)[k].setZero();
+    }
   }
   near_.swap(fresh);
   ++near_stamp_;
