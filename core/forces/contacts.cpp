@@ -162,9 +162,7 @@ class ContactLoop final : public ContactForces {
     const auto& near = sys.list.near();
     const Box& box = sys.box;
     const Vec3* x = sys.particles.x.data();
-    const double hx = box.periodic[0] ? 0.5 * box.length.x() : INFINITY;
-    const double hy = box.periodic[1] ? 0.5 * box.length.y() : INFINITY;
-    const double hz = box.periodic[2] ? 0.5 * box.length.z() : INFINITY;
+    const Vec3 half = box.half_periods();
     prev_touch_.swap(touch_);
     std::swap(prev_touched_, touched_);
     if (touch_.size() < near.size()) {  // grown only: no zero fill each step
@@ -177,17 +175,11 @@ class ContactLoop final : public ContactForces {
     std::size_t m = 0;
     for (std::size_t t = 0; t < near.size(); ++t) {
       const std::size_t i = q[t].i, j = q[t].j;
-      double dx = x[i].x() - x[j].x(), dy = x[i].y() - x[j].y(), dz = x[i].z() - x[j].z();
-      if (std::fabs(dz) > hz || std::fabs(dx) > hx || std::fabs(dy) > hy) {
-        const Vec3 d = box.separation(x[i], x[j]);
-        dx = d.x();
-        dy = d.y();
-        dz = d.z();
-      }
+      const double d2 = box.squared_separation(x[i], x[j], half);
       const double rs = q[t].rs;
       out[m] = near[t];
       slot[m] = static_cast<std::uint32_t>(t);
-      m += ((dx * dx + dy * dy) + dz * dz >= rs * rs) ? 0 : 1;
+      m += d2 >= rs * rs ? 0 : 1;
     }
     touched_ = m;
     if (Tangential::kHasHistory) {

@@ -55,6 +55,26 @@ struct Box {
     return separation(a, b, kz);
   }
 
+  // Half the period along each periodic axis, infinity along the others: what squared_separation
+  // takes, computed once per loop.
+  Vec3 half_periods() const {
+    return Vec3(periodic[0] ? 0.5 * length.x() : INFINITY, periodic[1] ? 0.5 * length.y() : INFINITY,
+                periodic[2] ? 0.5 * length.z() : INFINITY);
+  }
+  // separation(a, b).squaredNorm() for the pair loops, the same bits: the plain difference unless
+  // an axis exceeds its half period, and only then the image correction (most listed pairs are
+  // near, and the branch is then predictable).
+  double squared_separation(const Vec3& a, const Vec3& b, const Vec3& half) const {
+    double dx = a.x() - b.x(), dy = a.y() - b.y(), dz = a.z() - b.z();
+    if (std::fabs(dz) > half.z() || std::fabs(dx) > half.x() || std::fabs(dy) > half.y()) {
+      const Vec3 d = separation(a, b);
+      dx = d.x();
+      dy = d.y();
+      dz = d.z();
+    }
+    return (dx * dx + dy * dy) + dz * dz;
+  }
+
   // Wrap a particle into the box along periodic axes; crossing z under Lees-Edwards also shifts x
   // and the x velocity (LAMMPS `remap v`).
   void wrap(Vec3& x, Vec3& v) const {

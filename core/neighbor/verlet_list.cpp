@@ -203,21 +203,12 @@ void VerletList::refresh_near(const Box& box, const std::vector<Vec3>& x, const 
   // A branch-free compaction (which pairs are in is not predictable), with the minimum image only
   // for a pair that needs it: Box::separation's shortcut gives the same bits otherwise.
   std::vector<std::uint32_t> fresh(pairs_.size());
-  const double hx = box.periodic[0] ? 0.5 * box.length.x() : INFINITY;
-  const double hy = box.periodic[1] ? 0.5 * box.length.y() : INFINITY;
-  const double hz = box.periodic[2] ? 0.5 * box.length.z() : INFINITY;
+  const Vec3 half = box.half_periods();
   std::size_t m = 0, touching = 0;
   for (std::size_t k = 0; k < pairs_.size(); ++k) {
     const std::size_t i = static_cast<std::size_t>(pairs_[k].first), j = static_cast<std::size_t>(pairs_[k].second);
-    double dx = x[i].x() - x[j].x(), dy = x[i].y() - x[j].y(), dz = x[i].z() - x[j].z();
-    if (std::fabs(dz) > hz || std::fabs(dx) > hx || std::fabs(dy) > hy) {
-      const Vec3 d = box.separation(x[i], x[j]);
-      dx = d.x();
-      dy = d.y();
-      dz = d.z();
-    }
+    const double d2 = box.squared_separation(x[i], x[j], half);
     const double rs = radius[i] + radius[j], reach = rs + near_skin_;
-    const double d2 = (dx * dx + dy * dy) + dz * dz;
     // A NaN distance stays in, as the contact loop treats it as touching.
     fresh[m] = static_cast<std::uint32_t>(k);
     m += d2 >= reach * reach ? 0 : 1;
