@@ -48,7 +48,9 @@ struct TangentialHistory {
   double c_mass = 0;
   Convention convention = Convention::Coulomb;
 
-  Vec3 eval(const ContactState& s, const NormalResult& nr, Vec3& xi) const {
+  // Inlined into the contact loops whatever GCC's budgets say: out of line, its ContactState and
+  // history go through memory (the drum ran 0.89x as fast; docs/benchmarks.md).
+  [[gnu::always_inline]] Vec3 eval(const ContactState& s, const NormalResult& nr, Vec3& xi) const {
     const Vec3 vti = s.v_incr - s.v_incr.dot(s.n) * s.n;
     const Vec3 vtf = s.same_velocity ? vti : Vec3(s.v_force - s.v_force.dot(s.n) * s.n);
     xi += vti * s.dt;
