@@ -7,8 +7,8 @@
 // closer than the thin `near_skin`, refiltered from the list whenever something moved more than
 // near_skin/2 since. The contact loop visits only those: every touching pair is in it, in the
 // list's order, so the forces are the same bits as a pass over the whole list, at a fraction of
-// the pairs (the list's skin is sized for rare cell-list rebuilds, the near skin for a cheap
-// refilter every few tens of steps).
+// the pairs (the list's skin is sized for rare cell-list rebuilds; the near skin adapts so that
+// the refilters cost what the near pairs that do not touch cost, verlet_list.cpp).
 #pragma once
 #include <cstdint>
 #include <utility>
