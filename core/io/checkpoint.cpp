@@ -14,16 +14,11 @@ namespace {
 // 2: the near list's schedule (x_at_near, scalars 8 and 9); 3: its adapted skin (scalars 10-13)
 constexpr int kVersion = 3;
 
-std::vector<double> flat(const std::vector<Vec3>& v) {
-  std::vector<double> out;
-  out.reserve(3 * v.size());
-  for (const Vec3& e : v) out.insert(out.end(), {e.x(), e.y(), e.z()});
-  return out;
-}
-
+// Written from the vector's own storage (rows of three packed doubles): no copy, so a checkpoint
+// of a large system adds no transient 24 bytes a particle per array to the run's peak memory.
 void put(hid_t loc, const std::string& name, const std::vector<Vec3>& v) {
-  const std::vector<double> f = flat(v);
-  h5::write_array(loc, name, {hsize_t(v.size()), 3}, f.data());
+  static_assert(sizeof(Vec3) == 3 * sizeof(double), "Vec3 rows are three packed doubles");
+  h5::write_array(loc, name, {hsize_t(v.size()), 3}, v.empty() ? nullptr : v.data()->data());
 }
 
 void put(hid_t loc, const std::string& name, const std::vector<double>& v, hsize_t cols = 1) {
