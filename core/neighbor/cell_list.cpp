@@ -52,12 +52,14 @@ void CellList::build(const Box& box, const std::vector<Vec3>& x, double cutoff, 
 
   // Stencils. Across the z boundary of a Lees-Edwards box the partner image is shifted by
   // +/- offset in x: search the x cells covering [x_lo - s - cutoff, x_hi - s + cutoff].
-  stencil_.assign(nc, {});
-  std::vector<int> xs;
+  stencil_start_.assign(nc + 1, 0);
+  stencil_cells_.clear();
+  stencil_cells_.reserve(static_cast<std::size_t>(nc) * (dimension == 2 ? 9 : 27));
+  std::vector<int> xs, st;
   for (int iz = 0; iz < n_[2]; ++iz)
     for (int iy = 0; iy < n_[1]; ++iy)
       for (int ix = 0; ix < n_[0]; ++ix) {
-        std::vector<int>& st = stencil_[(iz * n_[1] + iy) * n_[0] + ix];
+        st.clear();
         for (int dz = -1; dz <= 1; ++dz) {
           int jz = iz + dz;
           double shift = 0.0;
@@ -91,6 +93,8 @@ void CellList::build(const Box& box, const std::vector<Vec3>& x, double cutoff, 
         }
         std::sort(st.begin(), st.end());
         st.erase(std::unique(st.begin(), st.end()), st.end());
+        stencil_cells_.insert(stencil_cells_.end(), st.begin(), st.end());
+        stencil_start_[(iz * n_[1] + iy) * n_[0] + ix + 1] = static_cast<int>(stencil_cells_.size());
       }
 }
 

@@ -20,14 +20,21 @@ class CellList {
   const std::int32_t* begin(int c) const { return order_.data() + start_[c]; }
   const std::int32_t* end(int c) const { return order_.data() + start_[c + 1]; }
   // Cells that may hold partners of a particle in cell c (c itself included), sorted, unique.
-  const std::vector<int>& stencil(int c) const { return stencil_[c]; }
+  struct Cells {
+    const int *first, *last;
+    const int* begin() const { return first; }
+    const int* end() const { return last; }
+  };
+  Cells stencil(int c) const { return {stencil_cells_.data() + stencil_start_[c], stencil_cells_.data() + stencil_start_[c + 1]}; }
   const int* dims() const { return n_; }
 
  private:
   int n_[3] = {1, 1, 1};
   std::vector<int> cell_of_particle_, start_;
   std::vector<std::int32_t> order_;
-  std::vector<std::vector<int>> stencil_;
+  // The stencils, one after the other (cell c's: stencil_cells_[stencil_start_[c] ..
+  // stencil_start_[c + 1])): 4 bytes a neighbour cell, where a vector per cell took some 150 bytes.
+  std::vector<int> stencil_start_, stencil_cells_;
 };
 
 }  // namespace demcheck
