@@ -148,7 +148,7 @@ void largest_displacement(const std::vector<Vec3>& x, const std::vector<Vec3>& r
 // from the build to the refilter and s1 its strain (the Z0 bound of the first stretch grows by the
 // second's 2 u <= near_skin). So a step measures one displacement, and the list's only at a refilter.
 //
-// The near skin adapts (adapt_near_skin): each step tests every near pair, each refilter every
+// The near skin adapts (adapted_near_skin): each step tests every near pair, each refilter every
 // listed pair. With N_near = N_touch + rho s near pairs at near skin s, and a refilter every
 // T = s / w steps, the cost per step a (N_touch + rho s) + b N_list / T is least where its two
 // s-dependent parts are equal: a E = b N_list / T, E = N_near - N_touch the near pairs that do not

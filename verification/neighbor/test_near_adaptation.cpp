@@ -30,7 +30,7 @@ TEST(NearAdaptation, PeriodsScatterAboutTheBalanceOfTestsAndRefilters) {
     long periods = 0;
     for (int k = 0; k < 4000; ++k) {
       const VerletList::NearAdaptation before = s.list.near_adaptation();
-      const long refilters = s.list.near_refreshes(), builds = s.list.builds();
+      const long refilters = s.list.near_refreshes();
       vv.step();
       const double skin = s.list.near_skin();
       ASSERT_GE(skin, VerletList::kNearMin * s.list.skin() * (1 - 1e-12)) << "step " << k;
@@ -38,7 +38,6 @@ TEST(NearAdaptation, PeriodsScatterAboutTheBalanceOfTestsAndRefilters) {
       // A refilter after setup ends a period on its criterion (nothing here forces a rebuild):
       // T = its steps, E and N_list as the update saw them, from the state before this step.
       if (s.list.near_refreshes() == refilters || k < 2000 || before.extra == 0) continue;
-      (void)builds;
       const double T = static_cast<double>(before.age + 1);
       const double ratio = VerletList::kRefilterCost * static_cast<double>(before.pairs_at_build) /
                            (T * static_cast<double>(before.extra));
