@@ -179,16 +179,19 @@ class ContactLoop final : public ContactForces {
   }
 
   // The pair (i, j) with tangential history xi: false (and xi cleared) when the particles do not
-  // touch or are both glued, else its contribution in `out`.
-  bool eval_pair(const System& sys, std::size_t i, std::size_t j, Vec3& xi, PairForce& out) const {
+  // touch or are both glued, else its contribution in `out`. `cached`: the pair's constants if
+  // known (a near pair's), else they are computed, only for a pair that touches.
+  bool eval_pair(const System& sys, std::size_t i, std::size_t j, const PairConst* cached, Vec3& xi,
+                 PairForce& out) const {
     const Particles& p = sys.particles;
     int kz = 0;
     const Vec3 d = sys.box.separation(p.x[i], p.x[j], kz);
-    const PairConst pc = pair_const(p, i, j);
-    if (d.squaredNorm() >= pc.rs * pc.rs) {
+    const double rs = cached ? cached->rs : p.radius[i] + p.radius[j];
+    if (d.squaredNorm() >= rs * rs) {
       if (Tangential::kHasHistory) xi.setZero();
       return false;
     }
+    const PairConst pc = cached ? *cached : pair_const(p, i, j);
     if (pc.glued) return false;
     eval_touching(sys, i, j, d, kz, pc, xi, out);
     out.depth = out.delta / pc.r_min;
@@ -236,6 +239,7 @@ class ContactLoop final : public ContactForces {
     const auto& near = sys.list.near();
     const std::size_t nn = near.size(), n = sys.particles.size();
     if (incident_version_ != sys.list.near_version() || incident_start_.size() != n + 1) index_near(sys);
+    cache_near(sys);
     touch_version_ = ~std::uint64_t{0};  // the serial path's record of last step's contacts is not kept here
     if (Tangential::kHasHistory && clean_version_ != sys.list.version()) {
       // After a rebuild, a history carried over to a pair outside near() (apart) is cleared, as
@@ -257,7 +261,7 @@ class ContactLoop final : public ContactForces {
       for (std::size_t t = 0; t < nn; ++t) {
         const std::size_t k = near[t];
         Vec3 dummy = Vec3::Zero();
-        live_[t] = eval_pair(sys, pairs[k].first, pairs[k].second, hist ? hist[k] : dummy, buf_[t]);
+        live_[t] = eval_pair(sys, near_pairs_[t].i, near_pairs_[t].j, &near_const_[t], hist ? hist[k] : dummy, buf_[t]);
         if (live_[t]) mine.offer(buf_[t].depth, k);
       }
       // (the loop's implicit barrier: the gather reads every slot)
@@ -304,7 +308,7 @@ class ContactLoop final : public ContactForces {
   // The reference path's pair: evaluated and applied at once.
   void pair(System& sys, std::size_t i, std::size_t j, Vec3& xi) {
     PairForce c;
-    if (!eval_pair(sys, i, j, xi, c)) return;
+    if (!eval_pair(sys, i, j, nullptr, xi, c)) return;
     Particles& p = sys.particles;
     p.f[i] += c.force;
     p.f[j] -= c.force;
