@@ -142,11 +142,13 @@ RunResult run_scene(const Scene& sc, const RunOptions& opt) {
   const std::int64_t every = sc.output_every > 0 ? std::max<std::int64_t>(1, std::llround(sc.output_every / s.dt)) : steps;
   std::vector<SnapshotContact> contacts;
   auto emit = [&]() {
-    Snapshot snap = take_snapshot(s);
-    snap.contacts = contacts;
-    if (h5) h5->append(snap);
-    if (dump) dump->append(snap);
-    if (opt.on_frame) opt.on_frame(snap);
+    // The frame borrows the particle arrays (no copy); the contacts are this step's, collected for it.
+    with_snapshot(s, std::move(contacts), [&](const Snapshot& snap) {
+      if (h5) h5->append(snap);
+      if (dump) dump->append(snap);
+      if (opt.on_frame) opt.on_frame(snap);
+    });
+    contacts.clear();
     ++res.frames;
   };
   const bool want_frames = h5 || dump || opt.on_frame;
