@@ -52,14 +52,28 @@ void CellList::build(const Box& box, const std::vector<Vec3>& x, double cutoff, 
 
   // Stencils. Across the z boundary of a Lees-Edwards box the partner image is shifted by
   // +/- offset in x: search the x cells covering [x_lo - s - cutoff, x_hi - s + cutoff].
+  // Interior: each axis of more than one cell has a neighbour cell on both sides, inside the grid
+  // (no wrap, no shift). An axis of one cell contributes itself alone, wrapped or not.
+  interior_offsets_.clear();
+  for (int dz = -1; dz <= 1; ++dz)
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx)
+        if ((n_[2] > 1 || dz == 0) && (n_[1] > 1 || dy == 0) && (n_[0] > 1 || dx == 0))
+          interior_offsets_.push_back((dz * n_[1] + dy) * n_[0] + dx);
+  // A Lees-Edwards z axis of one cell still shifts the images above and below: never interior.
+  const auto inside = [](int i, int n) { return n == 1 || (i >= 1 && i <= n - 2); };
+  const bool z_shifted = box.lees_edwards && box.periodic[2];
   stencil_start_.assign(nc + 1, 0);
   stencil_cells_.clear();
-  stencil_cells_.reserve(static_cast<std::size_t>(nc) * (dimension == 2 ? 9 : 27));
   std::vector<int> xs, st;
   for (int iz = 0; iz < n_[2]; ++iz)
     for (int iy = 0; iy < n_[1]; ++iy)
       for (int ix = 0; ix < n_[0]; ++ix) {
         st.clear();
+        if (inside(ix, n_[0]) && inside(iy, n_[1]) && inside(iz, n_[2]) && !(z_shifted && n_[2] == 1)) {
+          stencil_start_[(iz * n_[1] + iy) * n_[0] + ix + 1] = static_cast<int>(stencil_cells_.size());
+          continue;
+        }
         for (int dz = -1; dz <= 1; ++dz) {
           int jz = iz + dz;
           double shift = 0.0;

@@ -25,7 +25,7 @@ void VerletList::build(const Box& box, const std::vector<Vec3>& x, const std::ve
                        int dimension, std::vector<Vec3>* history, bool brute_force,
                        bool keep_reference) {
   std::vector<Pair> fresh;
-  fresh.reserve(pairs_.size() + 16);
+  fresh.reserve(pairs_.size() + pairs_.size() / 32 + 16);
   const std::size_t n = x.size();
   if (brute_force) {
     for (std::size_t i = 0; i < n; ++i)
@@ -39,9 +39,10 @@ void VerletList::build(const Box& box, const std::vector<Vec3>& x, const std::ve
     for (double r : radius) rmax = std::max(rmax, r);
     cells_.build(box, x, 2.0 * rmax + skin_, dimension);
   }
+  int scratch[CellList::kMaxInterior];
   for (std::size_t i = 0; i < n && !brute_force; ++i) {
     const int c = cells_.cell_of(i);
-    for (int nb : cells_.stencil(c)) {
+    for (int nb : cells_.stencil(c, scratch)) {
       for (const std::int32_t* pj = cells_.begin(nb); pj != cells_.end(nb); ++pj) {
         const std::size_t j = static_cast<std::size_t>(*pj);
         if (j <= i) continue;
@@ -54,6 +55,9 @@ void VerletList::build(const Box& box, const std::vector<Vec3>& x, const std::ve
   // Cells are visited in sorted order, so pairs of one i are not sorted by j: sort for a
   // deterministic, cache-friendly order independent of the cell grid.
   std::sort(fresh.begin(), fresh.end());
+  // The first build grows the list by doubling: give back what it over-allocated (later builds
+  // reserve the last size plus 3 %).
+  if (fresh.capacity() > fresh.size() + fresh.size() / 8 + 16) fresh.shrink_to_fit();
 
   if (history) {
     std::unordered_map<std::uint64_t, Vec3> kept;

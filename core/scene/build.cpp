@@ -299,6 +299,7 @@ System build_system(const Scene& sc, TimestepInfo* out) {
   if (sc.particles.generate && static_cast<std::int64_t>(sc.particles.generate->count) > sc.max_particles)
     throw SceneError(fmt::format("{}: {} particles asked for, limit {}", sc.source, sc.particles.generate->count, sc.max_particles));
   add_particles(sc, s);
+  s.particles.shrink_to_fit();
   // Glued groups: centre-of-mass height (the drive's gap) and, unless given, the wall's mass.
   {
     std::vector<double> m(s.groups.size(), 0.0), mz(s.groups.size(), 0.0);

@@ -33,6 +33,21 @@ struct Particles {
     group.resize(n, -1);
   }
 
+  // Capacity down to the size: a system grown one particle at a time holds up to twice its arrays.
+  void shrink_to_fit() {
+    id.shrink_to_fit();
+    x.shrink_to_fit();
+    v.shrink_to_fit();
+    omega.shrink_to_fit();
+    f.shrink_to_fit();
+    torque.shrink_to_fit();
+    radius.shrink_to_fit();
+    mass.shrink_to_fit();
+    inv_mass.shrink_to_fit();
+    inv_inertia.shrink_to_fit();
+    group.shrink_to_fit();
+  }
+
   bool is_free(std::size_t i) const { return group[i] < 0; }
   double max_radius() const {
     double r = 0;
