@@ -70,9 +70,11 @@ void write_checkpoint(const std::string& path, const std::string& scene_text, co
       walls.insert(walls.end(), {w.point.x(), w.point.y(), w.point.z(), w.velocity.x(), w.velocity.y(),
                                  w.velocity.z(), w.force.x(), w.force.y(), w.force.z()});
     put(r, "walls", walls, 9);
-    std::vector<double> pairs;
-    for (const Pair& q : s.list.pairs()) pairs.insert(pairs.end(), {double(q.first), double(q.second)});
-    put(r, "pairs", pairs, 2);
+    // From the list's own storage, as 32-bit integers (older checkpoints hold doubles; both read
+    // back as doubles): a copy as doubles took 16 bytes a pair, 100 MB for 1e6 spheres with growth.
+    static_assert(sizeof(Pair) == 2 * sizeof(std::int32_t), "a pair is two packed 32-bit indices");
+    const std::vector<Pair>& pairs = s.list.pairs();
+    h5::write_array(r, "pairs", {hsize_t(pairs.size()), 2}, pairs.empty() ? nullptr : &pairs.data()->first);
     put(r, "x_at_build", s.list.reference_positions());
     put(r, "x_at_near", s.list.near_reference_positions());
     put(r, "pair_history", s.pair_history);

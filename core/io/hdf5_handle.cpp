@@ -9,6 +9,7 @@ namespace {
 
 constexpr hsize_t kChunkBytes = 64 * 1024;
 constexpr hsize_t kMaxChunkRows = 1024;
+constexpr hsize_t kFrameChunkBytes = 1024 * 1024;
 
 void quiet() { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); }
 
@@ -211,6 +212,13 @@ Dataset create_extensible(hid_t loc, const std::string& name, Type type, const s
     row_bytes *= std::max<hsize_t>(d, 1);
   }
   chunk[0] = std::clamp<hsize_t>(kChunkBytes / row_bytes, 1, kMaxChunkRows);
+  // A row (a frame of a per-particle element) larger than kFrameChunkBytes is split along its
+  // first inner axis, the particles: the filter pipeline and the chunk cache each hold one chunk,
+  // and a whole-frame chunk of 1e6 positions made them 48 MB of the run's peak.
+  if (!inner.empty() && row_bytes > kFrameChunkBytes) {
+    const hsize_t per_particle = row_bytes / chunk[1];
+    chunk[1] = std::max<hsize_t>(1, kFrameChunkBytes / per_particle);
+  }
   Dataspace space(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), maxdims.data()));
   PropList dcpl = track_times_off(H5P_DATASET_CREATE);
   // Fletcher-32 checksums per chunk: a damaged chunk is an error on reading, not silent garbage.
@@ -334,14 +342,25 @@ std::string read_string_dataset(hid_t loc, const std::string& path) {
   return s.front();
 }
 
-void write_array(hid_t loc, const std::string& name, const std::vector<hsize_t>& dims, const double* data) {
+namespace {
+void write_typed(hid_t loc, const std::string& name, const std::vector<hsize_t>& dims, hid_t file_type,
+                 hid_t memory_type, const void* data) {
   Dataspace space(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr));
   PropList dcpl = track_times_off(H5P_DATASET_CREATE);
-  Dataset d(H5Dcreate2(loc, name.c_str(), H5T_IEEE_F64LE, space.id(), H5P_DEFAULT, dcpl.id(), H5P_DEFAULT));
+  Dataset d(H5Dcreate2(loc, name.c_str(), file_type, space.id(), H5P_DEFAULT, dcpl.id(), H5P_DEFAULT));
   hsize_t count = 1;
   for (hsize_t e : dims) count *= e;
-  if (!d || (count > 0 && H5Dwrite(d.id(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0))
+  if (!d || (count > 0 && H5Dwrite(d.id(), memory_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0))
     fail(where(loc, name), "cannot write dataset");
+}
+}  // namespace
+
+void write_array(hid_t loc, const std::string& name, const std::vector<hsize_t>& dims, const double* data) {
+  write_typed(loc, name, dims, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, data);
+}
+
+void write_array(hid_t loc, const std::string& name, const std::vector<hsize_t>& dims, const std::int32_t* data) {
+  write_typed(loc, name, dims, H5T_STD_I32LE, H5T_NATIVE_INT32, data);
 }
 
 std::vector<double> read_array(hid_t loc, const std::string& path, std::vector<hsize_t>* dims) {

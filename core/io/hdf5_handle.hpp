@@ -110,6 +110,8 @@ std::string read_string_dataset(hid_t loc, const std::string& path);
 // A fixed-shape float64 dataset written whole (row-major `data`), and its reader (any numeric
 // stored type converts to double; `dims` receives the shape).
 void write_array(hid_t loc, const std::string& name, const std::vector<hsize_t>& dims, const double* data);
+// Stored as 32-bit integers; read_array reads them back as doubles (exact).
+void write_array(hid_t loc, const std::string& name, const std::vector<hsize_t>& dims, const std::int32_t* data);
 std::vector<double> read_array(hid_t loc, const std::string& path, std::vector<hsize_t>* dims = nullptr);
 
 }  // namespace demcheck::h5

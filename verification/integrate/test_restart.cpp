@@ -10,6 +10,7 @@
 
 #include "core/integrate/run.hpp"
 #include "core/io/checkpoint.hpp"
+#include "core/io/hdf5_handle.hpp"
 #include "core/scene/embedded.hpp"
 #include "core/scene/scene.hpp"
 
@@ -115,4 +116,23 @@ TEST(Restart, CheckpointOfAnotherSceneIsRefused) {
   const std::string ckpt = ::testing::TempDir() + "/other_" + std::to_string(getpid()) + ".ckpt.h5";
   run_to(kCell, 20, "", ckpt);
   EXPECT_THROW(run_to(embedded_scene_text("default"), 40, ckpt, ""), SceneError);
+}
+
+// Checkpoints store the pairs as 32-bit integers; older ones (version 3 and before) as doubles.
+// Both must resume the same run: rewrite a fresh checkpoint's pairs as doubles and resume from it.
+TEST(Restart, PairsStoredAsDoublesStillResume) {
+  const std::string ckpt = ::testing::TempDir() + "/pairs_" + std::to_string(getpid()) + ".ckpt.h5";
+  const std::string text = embedded_scene_text("default");
+  const Snapshot whole = run_to(text, 600, "", "");
+  run_to(text, 300, "", ckpt);
+  {
+    h5::File f = h5::open_file(ckpt, true);
+    std::vector<hsize_t> dims;
+    const std::vector<double> pairs = h5::read_array(f.id(), "pairs", &dims);
+    ASSERT_EQ(dims.size(), 2u);
+    ASSERT_GT(dims[0], 100u);
+    ASSERT_EQ(H5Ldelete(f.id(), "pairs", H5P_DEFAULT), 0);
+    h5::write_array(f.id(), "pairs", dims, pairs.data());
+  }
+  expect_bit_identical(whole, run_to(text, 600, ckpt, ""), "pairs as doubles");
 }

@@ -75,6 +75,29 @@ TEST(H5mdLayout, StepAndTimeAreHardLinkedToPosition) {
   EXPECT_NE(object_info(f.id(), all + "position/value").address, object_info(f.id(), all + "velocity/value").address);
 }
 
+// A frame larger than 1 MiB is chunked along the particles (core/io/hdf5_handle.cpp): the filter
+// pipeline and the chunk cache each hold a chunk, so whole-frame chunks of 1e6 positions cost
+// 48 MB of a run's peak. 50 000 positions (1.2 MB a frame) make chunks of 43 690 rows of 3, and
+// every value reads back.
+TEST(H5mdLayout, LargeFramesAreChunkedAlongTheParticles) {
+  ScratchDir dir("h5md_chunks");
+  const std::string path = (dir.path() / "big.h5").string();
+  const std::vector<Snapshot> seq = write_sample(path, 50000, 2);
+  h5::File f = h5::open_file(path);
+  h5::Dataset d = h5::open_dataset(f.id(), "/particles/all/position/value");
+  const hid_t dcpl = H5Dget_create_plist(d.id());
+  hsize_t chunk[3] = {0, 0, 0};
+  ASSERT_EQ(H5Pget_chunk(dcpl, 3, chunk), 3);
+  H5Pclose(dcpl);
+  EXPECT_EQ(chunk[0], 1u);
+  EXPECT_EQ(chunk[1], 1024u * 1024u / 24u);
+  EXPECT_EQ(chunk[2], 3u);
+  H5mdReader r(path);
+  ASSERT_EQ(r.frames(), 2u);
+  EXPECT_EQ(r.read(1).position, seq[1].position);
+  EXPECT_EQ(r.read(1).velocity, seq[1].velocity);
+}
+
 TEST(H5mdLayout, MetadataAndBoxAttributes) {
   ScratchDir dir;
   const std::string path = dir.file("meta.h5");
