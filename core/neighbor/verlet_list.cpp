@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <cfloat>
 #include <cmath>
-#include <unordered_map>
 
 #include "core/util/threads.hpp"
 
@@ -14,18 +13,25 @@
 
 namespace demcheck {
 
-namespace {
-std::uint64_t key(const Pair& p) {
-  return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(p.first)) << 32) |
-         static_cast<std::uint32_t>(p.second);
-}
-}  // namespace
-
 void VerletList::build(const Box& box, const std::vector<Vec3>& x, const std::vector<double>& radius,
                        int dimension, std::vector<Vec3>* history, bool brute_force,
                        bool keep_reference) {
+  // The histories that are not zero (touching pairs: a few per particle), in pair order, merged
+  // below with the sorted new list. A hash map of them made the rebuild 2.6x slower at N = 1e5
+  // (docs/benchmarks.md). Then the old list and histories are freed before the new ones are
+  // allocated: at 1e6 spheres each is 24-72 MB, and holding old and new at once made a rebuild
+  // the run's memory peak.
+  std::vector<std::pair<Pair, Vec3>> kept;
+  if (history) {
+    for (std::size_t k = 0; k < pairs_.size() && k < history->size(); ++k)
+      if ((*history)[k].squaredNorm() > 0) kept.emplace_back(pairs_[k], (*history)[k]);
+    const auto by_pair = [](const std::pair<Pair, Vec3>& a, const std::pair<Pair, Vec3>& b) { return a.first < b.first; };
+    if (!std::is_sorted(kept.begin(), kept.end(), by_pair)) std::sort(kept.begin(), kept.end(), by_pair);  // a restored list
+  }
+  const std::size_t last = pairs_.size();
+  std::vector<Pair>().swap(pairs_);
   std::vector<Pair> fresh;
-  fresh.reserve(pairs_.size() + pairs_.size() / 32 + 16);
+  fresh.reserve(last + last / 32 + 16);
   const std::size_t n = x.size();
   if (brute_force) {
     for (std::size_t i = 0; i < n; ++i)
@@ -60,15 +66,18 @@ void VerletList::build(const Box& box, const std::vector<Vec3>& x, const std::ve
   if (fresh.capacity() > fresh.size() + fresh.size() / 8 + 16) fresh.shrink_to_fit();
 
   if (history) {
-    std::unordered_map<std::uint64_t, Vec3> kept;
-    for (std::size_t k = 0; k < pairs_.size() && k < history->size(); ++k)
-      if ((*history)[k].squaredNorm() > 0) kept.emplace(key(pairs_[k]), (*history)[k]);
+    history->clear();  // its kept entries are out; reallocate only if it must grow, after freeing
+    if (history->capacity() < fresh.size()) {
+      std::vector<Vec3>().swap(*history);
+      history->reserve(fresh.size() + fresh.size() / 32);
+    }
     history->assign(fresh.size(), Vec3::Zero());
-    if (!kept.empty())
-      for (std::size_t k = 0; k < fresh.size(); ++k) {
-        auto it = kept.find(key(fresh[k]));
-        if (it != kept.end()) (*history)[k] = it->second;
-      }
+    std::size_t k = 0;
+    for (const auto& [pair, xi] : kept) {
+      while (k < fresh.size() && fresh[k] < pair) ++k;
+      if (k == fresh.size()) break;
+      if (fresh[k] == pair) (*history)[k] = xi;
+    }
   }
   pairs_.swap(fresh);
   ++version_;
