@@ -4,6 +4,9 @@
 #include <fmt/format.h>
 
 #include <iostream>
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
 
 #include "core/cli/analyze.hpp"
 #include "core/cli/crosscheck.hpp"
@@ -91,6 +94,13 @@ int cmd_run(const std::string& scene_path, const RunFlags& f) {
 }  // namespace
 
 int main(int argc, char** argv) {
+#ifdef __GLIBC__
+  // Blocks of 4 MiB and more (a large run's particle arrays, pair list and histories) are mapped
+  // on allocation and given back when freed. glibc's default threshold rises to the size of each
+  // mapped block freed, after which the pair lists a rebuild frees stayed in the heap: 20 MB of
+  // the peak RSS of a 1e6-sphere run (483 against 504 bytes a particle, docs/benchmarks.md).
+  mallopt(M_MMAP_THRESHOLD, 4 * 1024 * 1024);
+#endif
   CLI::App app{"demcheck: a reference DEM core and verification harness.\nWith no subcommand: the main job (a sweep of the 2D dry shear cell, the analytic suite, the "
                "stability map and the report, into reports/out/main)"};
   app.require_subcommand(0, 1);
