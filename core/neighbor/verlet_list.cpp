@@ -91,10 +91,11 @@ void VerletList::build(const Box& box, const std::vector<Vec3>& x, const std::ve
 namespace {
 // The largest displacement since `ref` (and the largest radius): in the sheared frame when s != 0,
 // u_i = x_i - ref_i - s (ref_i.z - zc) e_x. NaN or infinite positions give infinity. max is
-// exact, so any order of the terms (the split loop's, or the vector lanes of the plain one) gives
-// the same answer. The plain loop runs every step over every particle: it reads raw doubles and
-// keeps no branch, so the compiler vectorises it (a NaN fails d2 <= DBL_MAX, which max() would
-// skip).
+// exact, so any order of the terms (the split loop's threads) gives the same answer. The plain
+// loop runs every step over every particle: it reads raw doubles and keeps no branch (a NaN fails
+// d2 <= DBL_MAX, which max() would skip). GCC keeps it scalar (a max reduction by select is not
+// vectorised without -ffast-math); four independent maxima gave 1.00-1.02x on the dense shear,
+// whose step streams this loop's x and ref from L3, so it stays one (docs/benchmarks.md).
 struct Reach {
   double max2 = 0, rmax = 0;
   bool broken = false;
