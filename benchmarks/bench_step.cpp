@@ -60,7 +60,8 @@ void run_steps(benchmark::State& state, const std::string& text, const std::stri
   VelocityVerlet vv(s);
   vv.setup();
   const long builds0 = s.list.builds();
-  for (auto _ : state) vv.step();
+  for (auto _ : state) vv.step(nullptr, true);  // as the run loop steps between the states it reads
+  vv.complete_kick();
   const double n = static_cast<double>(s.particles.size());
   const double steps = static_cast<double>(state.iterations());
   std::vector<SnapshotContact> contacts;

@@ -84,7 +84,8 @@ void steps(const std::string& scene, int times) {
   VelocityVerlet vv(s);
   vv.setup();
   demcheck_perf_measured([&] {
-    for (int k = 0; k < times; ++k) vv.step();
+    for (int k = 0; k < times; ++k) vv.step(nullptr, true);  // as the run loop steps between reads
+    vv.complete_kick();
   });
 }
 

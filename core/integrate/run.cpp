@@ -183,15 +183,19 @@ RunResult run_scene(const Scene& sc, const RunOptions& opt) {
   res.steps = s.step;
   for (std::int64_t k = s.step + 1; k <= steps; ++k) {
     const bool frame = want_frames && (k % every == 0 || k == steps);
+    const bool checkpoint_due = opt.checkpoint_every > 0 && k % opt.checkpoint_every == 0 && k != steps;
+    // A step whose state nothing reads leaves its second half kick to the next step's first pass.
+    const bool observed = frame || k % sc.check_every == 0 || checkpoint_due || k == steps;
     contacts.clear();
-    vv.step(frame ? &contacts : nullptr);
-    if (k % sc.check_every == 0 || frame) check_stability(s, sc.max_overlap_fraction, vmax, ti);
+    vv.step(frame ? &contacts : nullptr, !observed);
+    if (observed) check_stability(s, sc.max_overlap_fraction, vmax, ti);
     else check_overlap(s, sc.max_overlap_fraction, ti);  // O(1): the force pass tracked the deepest contact
     watch_deepest();
     if (frame) emit();
     res.steps = k;
-    if (opt.checkpoint_every > 0 && k % opt.checkpoint_every == 0 && k != steps) checkpoint();
+    if (checkpoint_due) checkpoint();
     if (g_signal.load() != 0) {
+      vv.complete_kick();
       if (want_frames && !frame) {
         contacts.clear();
         emit();  // finish the current sample so nothing computed is lost (this frame has no contact list)

@@ -61,8 +61,27 @@ void VelocityVerlet::setup(std::vector<SnapshotContact>* collect) {
   s.t_prev = p.torque;
 }
 
-void VelocityVerlet::step(std::vector<SnapshotContact>* collect) {
-  if (sys_.overdamped_viscosity > 0) return step_overdamped(collect);
+void VelocityVerlet::complete_kick() {
+  if (!kick_pending_) return;
+  kick_pending_ = false;
+  Particles& p = sys_.particles;
+  const double h = 0.5 * sys_.dt;
+  Vec3 *v = p.v.data(), *w = p.omega.data();
+  const Vec3 *f = p.f.data(), *tq = p.torque.data();
+  const double *im = p.inv_mass.data(), *ii = p.inv_inertia.data();
+  const std::int32_t* group = p.group.data();
+  parallel_for(p.size(), [=](std::size_t i) {
+    if (group[i] >= 0) return;
+    v[i] += h * im[i] * f[i];
+    w[i] += h * ii[i] * tq[i];
+  });
+}
+
+void VelocityVerlet::step(std::vector<SnapshotContact>* collect, bool defer_kick) {
+  if (sys_.overdamped_viscosity > 0) {
+    complete_kick();
+    return step_overdamped(collect);
+  }
   System& s = sys_;
   Particles& p = s.particles;
   const double dt = s.dt, h = 0.5 * dt;
@@ -77,16 +96,35 @@ void VelocityVerlet::step(std::vector<SnapshotContact>* collect) {
     const std::int32_t* group = p.group.data();
     // By value: Eigen's packet stores may alias anything, so captured references would be
     // reloaded from the closure after every store.
-    parallel_for(n, [=, &s](std::size_t i) {
-      if (group[i] < 0) {
-        v[i] += h * im[i] * f[i];
-        w[i] += h * ii[i] * tq[i];
-      } else {
-        v[i] = s.groups[group[i]].velocity;
-        w[i].setZero();
-      }
-      x[i] += dt * v[i];
-    });
+    if (kick_pending_) {
+      // The last step's second half kick, fused: the same two additions of the same increment,
+      // so the same bits, with one pass over the arrays instead of two.
+      parallel_for(n, [=, &s](std::size_t i) {
+        if (group[i] < 0) {
+          const Vec3 dv = h * im[i] * f[i], dw = h * ii[i] * tq[i];
+          v[i] += dv;
+          v[i] += dv;
+          w[i] += dw;
+          w[i] += dw;
+        } else {
+          v[i] = s.groups[group[i]].velocity;
+          w[i].setZero();
+        }
+        x[i] += dt * v[i];
+      });
+      kick_pending_ = false;
+    } else {
+      parallel_for(n, [=, &s](std::size_t i) {
+        if (group[i] < 0) {
+          v[i] += h * im[i] * f[i];
+          w[i] += h * ii[i] * tq[i];
+        } else {
+          v[i] = s.groups[group[i]].velocity;
+          w[i].setZero();
+        }
+        x[i] += dt * v[i];
+      });
+    }
   }
   advance_boundaries(dt);
 
@@ -105,18 +143,8 @@ void VelocityVerlet::step(std::vector<SnapshotContact>* collect) {
     s.t_prev.swap(p.torque);
   }
   compute_forces(collect);
-
-  {
-    Vec3 *v = p.v.data(), *w = p.omega.data();
-    const Vec3 *f = p.f.data(), *tq = p.torque.data();
-    const double *im = p.inv_mass.data(), *ii = p.inv_inertia.data();
-    const std::int32_t* group = p.group.data();
-    parallel_for(n, [=](std::size_t i) {
-      if (group[i] >= 0) return;
-      v[i] += h * im[i] * f[i];
-      w[i] += h * ii[i] * tq[i];
-    });
-  }
+  kick_pending_ = true;
+  if (!defer_kick) complete_kick();
   finish_step(h);
 }
 
