@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "core/forces/contacts.hpp"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <unordered_map>
 
@@ -39,25 +41,41 @@ class ContactLoop final : public ContactForces {
       cache_near(sys);
       const std::size_t m = overlapping(sys, hist);
       const Box& box = sys.box;
-      for (std::size_t t = 0; t < m; ++t) {
-        const std::size_t k = touch_[t];
-        const NearPair& q = near_pairs_[touch_slot_[t]];
-        const PairConst& pc = near_const_[touch_slot_[t]];
-        if (pc.glued) continue;  // two glued grains: internal to a rigid wall
-        const std::size_t i = q.i, j = q.j;
-        int kz = 0;
-        const Vec3 d = box.separation(p.x[i], p.x[j], kz);
-        Vec3 dummy = Vec3::Zero();
-        PairForce c;
-        eval_touching(sys, i, j, d, kz, pc, hist ? hist[k] : dummy, c);
-        deepest.offer_overlap(c.delta, pc.r_min, k);
-        p.f[i] += c.force;
-        p.f[j] -= c.force;
-        if (Tangential::kHasHistory) {
-          p.torque[i] -= p.radius[i] * c.nxf;
-          p.torque[j] -= p.radius[j] * c.nxf;
+      // In blocks: first each pair's geometry and velocities, then its laws and sums. One pair's
+      // whole evaluation is a chain of loads, a root and divisions longer than the core's window
+      // of instructions, so pairs evaluated one after the other barely overlap; each short pass
+      // over a block does. The same arithmetic per pair, the sums in pair order: the same bits.
+      for (std::size_t t0 = 0; t0 < m; t0 += kBlock) {
+        const std::size_t t1 = std::min(m, t0 + kBlock);
+        std::size_t nb = 0;
+        for (std::size_t t = t0; t < t1; ++t) {
+          const NearPair& q = near_pairs_[touch_slot_[t]];
+          const PairConst& pc = near_const_[touch_slot_[t]];
+          if (pc.glued) continue;  // two glued grains: internal to a rigid wall
+          Staged& g = stage_[nb++];
+          g.t = static_cast<std::uint32_t>(t);
+          int kz = 0;
+          g.d = box.separation(p.x[q.i], p.x[q.j], kz);
+          prepare_touching(sys, q.i, q.j, g.d, kz, pc, g.s);
         }
-        if (collect) collect->push_back({p.id[i], p.id[j], c.force, c.d, c.delta});
+        for (std::size_t b = 0; b < nb; ++b) {
+          Staged& g = stage_[b];
+          const std::size_t k = touch_[g.t];
+          const NearPair& q = near_pairs_[touch_slot_[g.t]];
+          const std::size_t i = q.i, j = q.j;
+          const double r_min = near_const_[touch_slot_[g.t]].r_min;
+          Vec3 dummy = Vec3::Zero();
+          PairForce c;
+          finish_touching(sys, g.s, g.d, hist ? hist[k] : dummy, c);
+          deepest.offer_overlap(c.delta, r_min, k);
+          p.f[i] += c.force;
+          p.f[j] -= c.force;
+          if (Tangential::kHasHistory) {
+            p.torque[i] -= p.radius[i] * c.nxf;
+            p.torque[j] -= p.radius[j] * c.nxf;
+          }
+          if (collect) collect->push_back({p.id[i], p.id[j], c.force, c.d, c.delta});
+        }
       }
     } else {
       compute_split(sys, hist, deepest);
@@ -202,10 +220,16 @@ class ContactLoop final : public ContactForces {
   // crossed. Fills all of `out` but its depth.
   void eval_touching(const System& sys, std::size_t i, std::size_t j, const Vec3& d, int kz, const PairConst& pc,
                      Vec3& xi, PairForce& out) const {
+    ContactState s;
+    prepare_touching(sys, i, j, d, kz, pc, s);
+    finish_touching(sys, s, d, xi, out);
+  }
+  // Its first part: the normal, the overlap and the relative velocities, into s.
+  static void prepare_touching(const System& sys, std::size_t i, std::size_t j, const Vec3& d, int kz,
+                               const PairConst& pc, ContactState& s) {
     const Particles& p = sys.particles;
     const double r2 = d.squaredNorm();
     const double r = std::sqrt(r2);
-    ContactState s;
     s.n = d / r;
     s.delta = pc.rs - r;
     s.dt = sys.dt;
@@ -221,7 +245,9 @@ class ContactLoop final : public ContactForces {
       const Vec3 spin_f = p.radius[i] * wf(sys, i) + p.radius[j] * wf(sys, j);
       s.v_force = vf(sys, i) - vf(sys, j) - image_v - spin_f.cross(s.n);
     }
-
+  }
+  // Its second part: the laws and the history.
+  void finish_touching(const System& sys, const ContactState& s, const Vec3& d, Vec3& xi, PairForce& out) const {
     const NormalResult nr = normal_.eval(s);
     const Vec3 ft = tang_.eval(s, nr, xi);
     const double fn = sys.scheme == ContactScheme::Consistent ? nr.fn + (event_weight(sys, s) - 1.0) * nr.jump : nr.fn;
@@ -408,6 +434,14 @@ class ContactLoop final : public ContactForces {
   Normal normal_;
   Tangential tang_;
   double wall_y_;
+  // The serial pass's block (compute): a pair's first part, staged for its second.
+  static constexpr std::size_t kBlock = 32;
+  struct Staged {
+    ContactState s;
+    Vec3 d;
+    std::uint32_t t;  // its slot in touch_
+  };
+  std::array<Staged, kBlock> stage_;
   // Scratch of the threaded and wall passes (kept between steps to avoid reallocating).
   std::vector<PairForce> buf_, wall_buf_;
   std::vector<std::uint8_t> live_, wall_live_;
