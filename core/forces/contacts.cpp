@@ -394,6 +394,10 @@ class ContactLoop final : public ContactForces {
   bool eval_wall_contact(const System& sys, const Wall& wall, std::size_t i, Vec3* hist, PairForce& out) const {
     const Particles& p = sys.particles;
     ContactState s;
+    if (wall.surely_apart(p.x[i], p.radius[i])) {
+      if (hist) hist[i].setZero();
+      return false;
+    }
     const double h = wall.distance(p.x[i], s.n);
     if (h >= p.radius[i]) {
       if (hist) hist[i].setZero();

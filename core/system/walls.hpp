@@ -42,6 +42,18 @@ struct Wall {
     Vec3 n;
     return distance(x, n);
   }
+  // True only if a sphere of radius r at x cannot touch the wall, i.e. distance(x) >= r, decided
+  // without distance()'s root and division where the answer is clear: a cylinder's grain that is
+  // closer to the axis than radius - r by a relative margin of 1e-9, far beyond the rounding of
+  // distance() (a few ulp of radius) wherever radius - r > 1e-3 radius. False means "evaluate".
+  bool surely_apart(const Vec3& x, double r) const {
+    if (shape == Shape::Plane) return false;  // distance() is one dot product: nothing to save
+    const double c = radius - r;
+    if (!(c > 1e-3 * radius)) return false;
+    const Vec3 d = x - point;
+    const Vec3 perp = d - d.dot(normal) * normal;
+    return perp.squaredNorm() * (1.0 + 1e-9) < c * c;
+  }
   // Velocity of the wall's material at a point on its surface.
   Vec3 surface_velocity(const Vec3& at) const { return velocity + omega.cross(at - center); }
   bool rotates() const { return omega.squaredNorm() > 0; }

@@ -20,6 +20,39 @@
 
 using namespace demcheck;
 
+// The contact pass skips distance() for a grain that surely_apart clears. Its verdict must never
+// contradict distance() >= r (else a contact would be lost), even for grains one ulp-scale step
+// from the touching shell, and it must clear grains well inside (else it saves nothing).
+TEST(RotatingWalls, CylinderPrefilterNeverHidesAContact) {
+  Wall w;
+  w.shape = Wall::Shape::Cylinder;
+  w.normal = Vec3(0.0, 0.6, 0.8);
+  w.point = Vec3(20.5, 0.3, 20.5);
+  w.radius = 20;
+  const Vec3 e1 = w.normal.unitOrthogonal(), e2 = w.normal.cross(e1);
+  for (int a = 0; a < 64; ++a) {
+    const double phi = 0.1 * a, h = 3.0 * std::sin(0.37 * a);
+    for (const double r : {0.45, 0.5, 0.55}) {
+      const double shell = w.radius - r;  // a grain this far from the axis just touches
+      for (const double rel : {-1e-6, -1e-9, -5e-10, -4e-10, -1e-12, -1e-15, 0.0, 1e-15, 1e-9}) {
+        const double rho = shell * (1 + rel);
+        const Vec3 x = w.point + h * w.normal + rho * (std::cos(phi) * e1 + std::sin(phi) * e2);
+        const bool apart = w.surely_apart(x, r);
+        if (apart) {
+          EXPECT_GE(w.distance(x), r) << "a contact hidden at rho = shell (1 + " << rel << ")";
+        }
+        // The margin on rho^2 is 1e-9, so on rho 5e-10: cleared from 1e-9 in, evaluated from 4e-10.
+        EXPECT_TRUE(rel > -1e-9 || apart) << "rho = shell (1 + " << rel << ") should be cleared";
+        EXPECT_TRUE(rel < -4e-10 || !apart) << "rho = shell (1 + " << rel << ") should be evaluated";
+      }
+      const Vec3 inside = w.point + h * w.normal + 0.5 * shell * e1;
+      EXPECT_TRUE(w.surely_apart(inside, r)) << "a grain half-way to the axis should be cleared";
+    }
+  }
+  Wall plane;
+  EXPECT_FALSE(plane.surely_apart(Vec3(0, 0, 5), 0.5));  // planes always take distance()
+}
+
 TEST(RotatingWalls, CylinderDistanceNormalAndSurfaceVelocityInClosedForm) {
   Wall w;
   w.shape = Wall::Shape::Cylinder;
