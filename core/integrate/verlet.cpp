@@ -9,7 +9,7 @@ namespace demcheck {
 
 VelocityVerlet::VelocityVerlet(System& sys) : sys_(sys), contacts_(make_contact_forces(sys)) {}
 
-void VelocityVerlet::refresh_neighbors(bool force) {
+void VelocityVerlet::refresh_neighbors(bool force, bool estimated) {
   System& s = sys_;
   Particles& p = s.particles;
   const bool brute = s.neighbor_mode == NeighborMode::BruteForce;
@@ -26,8 +26,17 @@ void VelocityVerlet::refresh_neighbors(bool force) {
   }
   // Particles are wrapped only when the Verlet criterion says so, in both modes, so that the
   // brute-force reference sees bit-identical positions.
-  if (due)
-    for (std::size_t i = 0; i < p.size(); ++i) s.box.wrap(p.x[i], p.v[i]);
+  if (due) {
+    const double h = 0.5 * s.dt;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      const double vx = p.v[i].x();
+      s.box.wrap(p.x[i], p.v[i]);
+      // The first pass's estimate from the shifted velocity, as a pass after the wrap gives it
+      // (f still holds F(n), f_prev F(n-1)).
+      if (estimated && !(p.v[i].x() == vx))
+        s.v_force[i] = p.v[i] + h * p.inv_mass[i] * (2.0 * p.f[i] - s.f_prev[i]);
+    }
+  }
   s.list.build(s.box, p.x, p.radius, s.dimension, hist ? &s.pair_history : nullptr, brute, !due);
   s.list.refresh_near(s.box, p.x, p.radius, hist ? &s.pair_history : nullptr);
 }
@@ -77,6 +86,49 @@ void VelocityVerlet::complete_kick() {
   });
 }
 
+// The step's first pass over the particles: the half kick (with Fused, first the last step's
+// second one: the same two additions of the same increment, so the same bits as two passes), the
+// glued grains' velocities, the drift, and (Consistent) the dashpots' velocity estimate
+//   v(n+1) ~ v(n+1/2) + dt/2 (2 F(n) - F(n-1)) / m,
+// F(n) still in f. The arithmetic of separate passes, element by element, in one.
+template <bool Fused, bool Consistent>
+void VelocityVerlet::first_pass() {
+  System& s = sys_;
+  Particles& p = s.particles;
+  const double dt = s.dt, h = 0.5 * dt;
+  // Raw pointers: the loops are short, and the vectors' fields otherwise stay in memory.
+  Vec3 *x = p.x.data(), *v = p.v.data(), *w = p.omega.data();
+  const Vec3 *f = p.f.data(), *tq = p.torque.data();
+  const double *im = p.inv_mass.data(), *ii = p.inv_inertia.data();
+  const std::int32_t* group = p.group.data();
+  Vec3 *vf = s.v_force.data(), *wf = s.omega_force.data();
+  const Vec3 *fp = s.f_prev.data(), *tp = s.t_prev.data();
+  // By value: Eigen's packet stores may alias anything, so captured references would be
+  // reloaded from the closure after every store.
+  parallel_for(p.size(), [=, &s](std::size_t i) __attribute__((always_inline)) {
+    if (group[i] < 0) {
+      if (Fused) {
+        const Vec3 dv = h * im[i] * f[i], dw = h * ii[i] * tq[i];
+        v[i] += dv;
+        v[i] += dv;
+        w[i] += dw;
+        w[i] += dw;
+      } else {
+        v[i] += h * im[i] * f[i];
+        w[i] += h * ii[i] * tq[i];
+      }
+    } else {
+      v[i] = s.groups[group[i]].velocity;
+      w[i].setZero();
+    }
+    if (Consistent) {
+      vf[i] = v[i] + h * im[i] * (2.0 * f[i] - fp[i]);
+      wf[i] = w[i] + h * ii[i] * (2.0 * tq[i] - tp[i]);
+    }
+    x[i] += dt * v[i];
+  });
+}
+
 void VelocityVerlet::step(std::vector<SnapshotContact>* collect, bool defer_kick) {
   if (sys_.overdamped_viscosity > 0) {
     complete_kick();
@@ -85,58 +137,24 @@ void VelocityVerlet::step(std::vector<SnapshotContact>* collect, bool defer_kick
   System& s = sys_;
   Particles& p = s.particles;
   const double dt = s.dt, h = 0.5 * dt;
-  const std::size_t n = p.size();
   kick_walls(s, h);
   apply_shear_drive(s);
-  {
-    // Raw pointers: the loops are short, and the vectors' fields otherwise stay in memory.
-    Vec3 *x = p.x.data(), *v = p.v.data(), *w = p.omega.data();
-    const Vec3 *f = p.f.data(), *tq = p.torque.data();
-    const double *im = p.inv_mass.data(), *ii = p.inv_inertia.data();
-    const std::int32_t* group = p.group.data();
-    // By value: Eigen's packet stores may alias anything, so captured references would be
-    // reloaded from the closure after every store.
-    if (kick_pending_) {
-      // The last step's second half kick, fused: the same two additions of the same increment,
-      // so the same bits, with one pass over the arrays instead of two.
-      parallel_for(n, [=, &s](std::size_t i) {
-        if (group[i] < 0) {
-          const Vec3 dv = h * im[i] * f[i], dw = h * ii[i] * tq[i];
-          v[i] += dv;
-          v[i] += dv;
-          w[i] += dw;
-          w[i] += dw;
-        } else {
-          v[i] = s.groups[group[i]].velocity;
-          w[i].setZero();
-        }
-        x[i] += dt * v[i];
-      });
-      kick_pending_ = false;
-    } else {
-      parallel_for(n, [=, &s](std::size_t i) {
-        if (group[i] < 0) {
-          v[i] += h * im[i] * f[i];
-          w[i] += h * ii[i] * tq[i];
-        } else {
-          v[i] = s.groups[group[i]].velocity;
-          w[i].setZero();
-        }
-        x[i] += dt * v[i];
-      });
-    }
+  const bool consistent = s.scheme == ContactScheme::Consistent;
+  if (kick_pending_) {
+    if (consistent) first_pass<true, true>();
+    else first_pass<true, false>();
+  } else {
+    if (consistent) first_pass<false, true>();
+    else first_pass<false, false>();
   }
+  kick_pending_ = false;
   advance_boundaries(dt);
 
-  // After the rebuild: wrapping under Lees-Edwards shifts v_x of a particle that crosses z, and
-  // the dashpot velocities must see the shifted value (the image index kz changes with it).
-  refresh_neighbors(false);
-  if (s.scheme == ContactScheme::Consistent) {
-    // v(n+1) ~ v(n+1/2) + dt/2 (2 F(n) - F(n-1)) / m: the forces of the previous step are still in f.
-    parallel_for(n, [&](std::size_t i) {
-      s.v_force[i] = p.v[i] + h * p.inv_mass[i] * (2.0 * p.f[i] - s.f_prev[i]);
-      s.omega_force[i] = p.omega[i] + h * p.inv_inertia[i] * (2.0 * p.torque[i] - s.t_prev[i]);
-    });
+  // Wrapping under Lees-Edwards shifts v_x of a particle that crosses z, and the dashpot
+  // velocities must see the shifted value (the image index kz changes with it): the wrap redoes
+  // those particles' estimates.
+  refresh_neighbors(false, consistent);
+  if (consistent) {
     // F(n) becomes F(n-1); compute_forces zeroes f and torque before filling them, so a swap
     // replaces two copies.
     s.f_prev.swap(p.f);

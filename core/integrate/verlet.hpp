@@ -35,7 +35,10 @@ class VelocityVerlet {
   System& system() { return sys_; }
 
  private:
-  void refresh_neighbors(bool force);
+  // `estimated`: the first pass filled v_force (the Consistent scheme), which a wrap must redo.
+  void refresh_neighbors(bool force, bool estimated = false);
+  template <bool Fused, bool Consistent>
+  void first_pass();
   void compute_forces(std::vector<SnapshotContact>* collect);
   void step_overdamped(std::vector<SnapshotContact>* collect);
   void advance_boundaries(double dt);

@@ -65,3 +65,36 @@ void check(ContactScheme scheme, bool lees_edwards) {
 TEST(DeferredKick, SameBitsAsFullStepsLammpsScheme) { check(ContactScheme::Lammps, false); }
 TEST(DeferredKick, SameBitsAsFullStepsConsistentScheme) { check(ContactScheme::Consistent, false); }
 TEST(DeferredKick, SameBitsUnderLeesEdwards) { check(ContactScheme::Lammps, true); }
+
+// The Consistent scheme's dashpot velocity is estimated in the step's first pass, before the list
+// rebuild wraps particles; a particle that crosses z in a Lees-Edwards box then has its v_x shifted,
+// and its estimate must be the one from the shifted velocity:
+//   v_force = v(n+1/2) + dt/2 (2 F(n) - F(n-1)) / m,
+// checked exactly for every particle after every step (with the kick deferred, v is v(n+1/2) and
+// f_prev is F(n) when the step returns), on a run whose rebuilds wrap particles across z.
+TEST(DeferredKick, ConsistentEstimateSeesTheWrappedVelocity) {
+  test::ConfigOptions o;
+  o.lees_edwards = true;
+  o.periodic_z = true;
+  o.phi = 0.55;
+  System s = test::random_system(o);
+  s.scheme = ContactScheme::Consistent;
+  s.box.le_rate = 1.0;  // le_velocity = L_z: a shift the test cannot miss
+  for (Vec3& v : s.particles.v) v *= 4.0;
+  VelocityVerlet vv(s);
+  vv.setup();
+  const double h = 0.5 * s.dt;
+  long wrapped = 0;
+  for (int k = 0; k < 400; ++k) {
+    const std::vector<Vec3> f_n = s.particles.f, f_nm1 = s.f_prev, x0 = s.particles.x;
+    vv.step(nullptr, true);
+    const Particles& p = s.particles;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      const Vec3 want = p.v[i] + h * p.inv_mass[i] * (2.0 * f_n[i] - f_nm1[i]);
+      ASSERT_EQ(s.v_force[i], want) << "particle " << i << " at step " << s.step;
+      if (std::fabs(p.x[i].z() - x0[i].z()) > 0.5 * s.box.length.z()) ++wrapped;
+    }
+    ASSERT_EQ(s.f_prev, f_n);
+  }
+  EXPECT_GT(wrapped, 0) << "no particle crossed z at a rebuild: the test checks nothing";
+}
