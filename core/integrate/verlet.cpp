@@ -41,12 +41,13 @@ void VelocityVerlet::refresh_neighbors(bool force, bool estimated) {
   s.list.refresh_near(s.box, p.x, p.radius, hist ? &s.pair_history : nullptr);
 }
 
-void VelocityVerlet::compute_forces(std::vector<SnapshotContact>* collect) {
+void VelocityVerlet::compute_forces(std::vector<SnapshotContact>* collect, bool zeroed) {
   Particles& p = sys_.particles;
-  parallel_for(p.size(), [&](std::size_t i) {
-    p.f[i].setZero();
-    p.torque[i].setZero();
-  });
+  if (!zeroed)
+    parallel_for(p.size(), [&](std::size_t i) {
+      p.f[i].setZero();
+      p.torque[i].setZero();
+    });
   contacts_->compute(sys_, collect);
   for (auto& term : sys_.terms) term->apply(sys_);
 }
@@ -98,7 +99,7 @@ void VelocityVerlet::first_pass() {
   const double dt = s.dt, h = 0.5 * dt;
   // Raw pointers: the loops are short, and the vectors' fields otherwise stay in memory.
   Vec3 *x = p.x.data(), *v = p.v.data(), *w = p.omega.data();
-  const Vec3 *f = p.f.data(), *tq = p.torque.data();
+  Vec3 *f = p.f.data(), *tq = p.torque.data();
   const double *im = p.inv_mass.data(), *ii = p.inv_inertia.data();
   const std::int32_t* group = p.group.data();
   Vec3 *vf = s.v_force.data(), *wf = s.omega_force.data();
@@ -126,6 +127,10 @@ void VelocityVerlet::first_pass() {
       wf[i] = w[i] + h * ii[i] * (2.0 * tq[i] - tp[i]);
     }
     x[i] += dt * v[i];
+    if (!Consistent) {
+      f[i].setZero();
+      tq[i].setZero();
+    }
   });
 }
 
@@ -160,7 +165,7 @@ void VelocityVerlet::step(std::vector<SnapshotContact>* collect, bool defer_kick
     s.f_prev.swap(p.f);
     s.t_prev.swap(p.torque);
   }
-  compute_forces(collect);
+  compute_forces(collect, !consistent);  // the lammps scheme's first pass zeroed f and torque
   kick_pending_ = true;
   if (!defer_kick) complete_kick();
   finish_step(h);

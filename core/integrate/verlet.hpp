@@ -39,7 +39,7 @@ class VelocityVerlet {
   void refresh_neighbors(bool force, bool estimated = false);
   template <bool Fused, bool Consistent>
   void first_pass();
-  void compute_forces(std::vector<SnapshotContact>* collect);
+  void compute_forces(std::vector<SnapshotContact>* collect, bool zeroed = false);
   void step_overdamped(std::vector<SnapshotContact>* collect);
   void advance_boundaries(double dt);
   void finish_step(double half_dt);
