@@ -105,7 +105,9 @@ void VelocityVerlet::first_pass() {
   Vec3 *vf = s.v_force.data(), *wf = s.omega_force.data();
   const Vec3 *fp = s.f_prev.data(), *tp = s.t_prev.data();
   // By value: Eigen's packet stores may alias anything, so captured references would be
-  // reloaded from the closure after every store.
+  // reloaded from the closure after every store. always_inline: GCC otherwise calls this body
+  // once a particle (0.82x on shear3d_le). The two v additions stay together: interleaved with
+  // omega's (each store may alias the other array) the pass ran 0.87x (docs/benchmarks.md).
   parallel_for(p.size(), [=, &s](std::size_t i) __attribute__((always_inline)) {
     if (group[i] < 0) {
       if (Fused) {
