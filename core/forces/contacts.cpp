@@ -55,8 +55,9 @@ class ContactLoop final : public ContactForces {
           Staged& g = stage_[nb++];
           g.t = static_cast<std::uint32_t>(t);
           int kz = 0;
-          g.d = box.separation(p.x[q.i], p.x[q.j], kz);
-          prepare_touching(sys, q.i, q.j, g.d, kz, pc, g.s);
+          const Vec3 d = box.separation(p.x[q.i], p.x[q.j], kz);  // a register copy, not g.d: no reload
+          prepare_touching(sys, q.i, q.j, d, kz, pc, g.s);
+          g.d = d;
         }
         for (std::size_t b = 0; b < nb; ++b) {
           Staged& g = stage_[b];
@@ -230,21 +231,31 @@ class ContactLoop final : public ContactForces {
     const Particles& p = sys.particles;
     const double r2 = d.squaredNorm();
     const double r = std::sqrt(r2);
-    s.n = d / r;
+    const Vec3 n = d / r;
+    s.n = n;
     s.delta = pc.rs - r;
     s.dt = sys.dt;
     s.r_eff = pc.r_eff;
     s.m_eff = pc.m_eff;
-    const Vec3 image_v = Vec3(kz * sys.box.le_velocity(), 0.0, 0.0);
+    // The image's velocity kz u e_x is taken from x alone (y - 0 and z - 0 are y and z: the same
+    // bits), and each velocity is built in registers before it is stored: a Vec3 assembled in
+    // memory from 8-byte stores and read back by 16-byte loads stalls the store forwarding.
+    const double image_u = kz * sys.box.le_velocity();
     const Vec3 spin_h = p.radius[i] * p.omega[i] + p.radius[j] * p.omega[j];
-    s.v_incr = p.v[i] - p.v[j] - image_v - spin_h.cross(s.n);
+    const Vec3 v_incr = relative(p.v[i], p.v[j], image_u, spin_h.cross(n));
+    s.v_incr = v_incr;
     s.same_velocity = sys.scheme != ContactScheme::Consistent;  // then vf, wf are v, omega: the same sum
     if (s.same_velocity) {
-      s.v_force = s.v_incr;
+      s.v_force = v_incr;
     } else {
       const Vec3 spin_f = p.radius[i] * wf(sys, i) + p.radius[j] * wf(sys, j);
-      s.v_force = vf(sys, i) - vf(sys, j) - image_v - spin_f.cross(s.n);
+      s.v_force = relative(vf(sys, i), vf(sys, j), image_u, spin_f.cross(n));
     }
+  }
+  // v_i - v_j - u e_x - c, component by component: ((v_i - v_j) - u) - c along x, (v_i - v_j) - c
+  // along y and z (a - b - 0 is a - b, bit for bit, even for a zero), built in registers.
+  static Vec3 relative(const Vec3& vi, const Vec3& vj, double u, const Vec3& c) {
+    return Vec3(((vi.x() - vj.x()) - u) - c.x(), (vi.y() - vj.y()) - c.y(), (vi.z() - vj.z()) - c.z());
   }
   // Its second part: the laws and the history.
   void finish_touching(const System& sys, const ContactState& s, const Vec3& d, Vec3& xi, PairForce& out) const {
