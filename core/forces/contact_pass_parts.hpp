@@ -1,11 +1,13 @@
 // SPDX-License-Identifier: MIT
 // The pieces of the contact pass (core/forces/contacts.cpp) that do not depend on its contact
-// laws: the deepest-contact record, a pair's constants, the history clearing, the sub-step
-// event weight of the Consistent scheme.
+// laws: the deepest-contact record, a pair's constants and contribution, the lanes the pass is
+// split into, the history clearing, the sub-step event weight of the Consistent scheme.
 #pragma once
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
+#include <vector>
 
 #include "core/model/contact_state.hpp"
 #include "core/system/system.hpp"
@@ -60,10 +62,104 @@ inline PairConst pair_const(const Particles& p, std::size_t i, std::size_t j) {
   return c;
 }
 
-// Clear the history of every listed pair k < np that is not in keep[0, nk) (ascending).
-inline void clear_histories_outside(std::size_t np, const std::uint32_t* keep, std::size_t nk, Vec3* hist) {
+// What one pair contributes: the force on i (j gets its negative), n x F_t (each particle's
+// torque is minus its radius times it), and for the watch and the contact output the depth,
+// separation vector and overlap.
+struct PairForce {
+  Vec3 force, nxf, d;
+  double depth, delta;
+};
+
+// One lane of the pair pass: the particles [p0, p1) it owns, the near() slots [slot0, slot1)
+// and list pairs [k0, k1) whose first particle it owns, and its scratch.
+struct Lane {
+  std::size_t p0 = 0, p1 = 0, slot0 = 0, slot1 = 0, k0 = 0, k1 = 0;
+  std::vector<std::uint32_t> touch, prev;  // pair indices of its touching pairs, this step and the last
+  std::vector<std::uint32_t> slot;         // the near() slot of each touch entry
+  std::size_t m = 0, prev_m = 0;           // how many of touch and prev are this step's and the last's
+  struct Cross {
+    std::uint32_t j;  // the second particle, which a later lane owns
+    PairForce c;
+  };
+  std::vector<Cross> cross;  // its cross pairs' contributions, in pair order
+  Deepest deepest;
+  // A pair's first part, staged for its second (the blocked pass); `cross` indexes cross, or -1.
+  static constexpr std::size_t kBlock = 32;
+  struct Staged {
+    ContactState s;
+    Vec3 d;
+    std::uint32_t t;  // its entry in touch
+    std::int32_t cross;
+  };
+  std::array<Staged, kBlock> stage;
+};
+
+// The pass's lanes: `count` ranges of particles, cut where the near pairs split evenly, each
+// starting at a particle's first near pair (the list is sorted by pair: first, then second).
+class Lanes {
+ public:
+  // Cut for this near list and count; true if the cuts are those of the last call (the lanes'
+  // records of last step's touching pairs then still index their own pairs).
+  template <class List>
+  bool assign(const List& list, std::size_t n, std::size_t count) {
+    if (version_ == list.near_version() && lanes_count_ == count && n_ == n) return true;
+    const auto& pairs = list.pairs();
+    const auto& near = list.near();
+    const std::size_t nn = near.size();
+    if (lanes_.size() < count) lanes_.resize(count);
+    std::vector<std::size_t> p0(count + 1, 0);
+    p0[count] = n;
+    for (std::size_t t = 1; t < count; ++t) {
+      const std::size_t at = nn * t / count;
+      p0[t] = std::max(p0[t - 1], at < nn ? static_cast<std::size_t>(pairs[near[at]].first) : n);
+    }
+    bool same = lanes_count_ == count && n_ == n;
+    for (std::size_t t = 0; t < count; ++t) {
+      Lane& l = lanes_[t];
+      const std::size_t slot0 = first_at_least(nn, p0[t], [&](std::size_t s) { return pairs[near[s]].first; });
+      const std::size_t k0 = first_at_least(pairs.size(), p0[t], [&](std::size_t k) { return pairs[k].first; });
+      same = same && l.p0 == p0[t] && l.p1 == p0[t + 1] && l.slot0 == slot0 && l.k0 == k0;
+      l.p0 = p0[t];
+      l.p1 = p0[t + 1];
+      l.slot0 = slot0;
+      l.k0 = k0;
+      if (t > 0) {
+        lanes_[t - 1].slot1 = slot0;
+        lanes_[t - 1].k1 = k0;
+      }
+    }
+    same = same && lanes_[count - 1].slot1 == nn && lanes_[count - 1].k1 == pairs.size();
+    lanes_[count - 1].slot1 = nn;
+    lanes_[count - 1].k1 = pairs.size();
+    version_ = list.near_version();
+    lanes_count_ = count;
+    n_ = n;
+    return same;
+  }
+  Lane& lane(std::size_t t) { return lanes_[t]; }
+
+ private:
+  // The first s in [0, size) with first_of(s) >= p (first_of ascending), else size.
+  template <class First>
+  static std::size_t first_at_least(std::size_t size, std::size_t p, const First& first_of) {
+    std::size_t lo = 0, hi = size;
+    while (lo < hi) {
+      const std::size_t mid = lo + (hi - lo) / 2;
+      if (static_cast<std::size_t>(first_of(mid)) < p) lo = mid + 1;
+      else hi = mid;
+    }
+    return lo;
+  }
+  std::vector<Lane> lanes_;
+  std::uint64_t version_ = ~std::uint64_t{0};
+  std::size_t lanes_count_ = 0, n_ = 0;
+};
+
+// Clear the history of every listed pair k in [k0, k1) that is not in keep[0, nk) (ascending).
+inline void clear_histories_outside(std::size_t k0, std::size_t k1, const std::uint32_t* keep, std::size_t nk,
+                                    Vec3* hist) {
   std::size_t t = 0;
-  for (std::size_t k = 0; k < np; ++k) {
+  for (std::size_t k = k0; k < k1; ++k) {
     while (t < nk && keep[t] < k) ++t;
     if ((t == nk || keep[t] != k) && (hist[k].array() != 0.0).any()) hist[k].setZero();  // exact test
   }

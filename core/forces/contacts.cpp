@@ -10,12 +10,19 @@
 #include "core/system/system.hpp"
 #include "core/util/threads.hpp"
 
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
 namespace demcheck {
 
 namespace {
 
 using contact_pass::Deepest;
+using contact_pass::Lane;
+using contact_pass::Lanes;
 using contact_pass::PairConst;
+using contact_pass::PairForce;
 using contact_pass::clear_histories_outside;
 using contact_pass::event_weight;
 using contact_pass::pair_const;
@@ -25,62 +32,51 @@ class ContactLoop final : public ContactForces {
  public:
   ContactLoop(const Normal& n, const Tangential& t, double wall_y) : normal_(n), tang_(t), wall_y_(wall_y) {}
 
-  // One thread, or a step that collects contacts: apply each pair as it is evaluated. Otherwise
-  // (threads, core/util/threads.hpp) evaluate the pairs in parallel into per-pair buffers, then let
-  // each particle sum its own pairs in ascending pair order -- the order the serial loop adds them
-  // in, so both paths give bit-identical forces whatever the thread count.
+  // The pair pass in lanes (contact_pass::Lanes): lane t owns a range of particles and the near
+  // pairs whose first particle it owns (the list is sorted by pair, so both are contiguous). A
+  // particle's contributions are added in ascending pair order, as one loop over the list adds
+  // them, whatever the lane count: with more than one lane, the touching pairs whose second
+  // particle a later lane owns ("cross" pairs) are evaluated first, all lanes in parallel; after a
+  // barrier each lane adds the cross forces of the earlier lanes to its particles (they precede
+  // all of its own pairs), then walks its own pairs, taking its cross pairs' forces from the
+  // buffer. So 1, 2 or N threads give the same bits. A step that collects contacts is one lane.
   void compute(System& sys, std::vector<SnapshotContact>* collect) override {
     // A caller that built the list itself (not through VelocityVerlet) has not refiltered it.
     if (!sys.list.near_current())
       sys.list.refresh_near(sys.box, sys.particles.x, sys.particles.radius,
                             Tangential::kHasHistory ? &sys.pair_history : nullptr);
     Vec3* hist = Tangential::kHasHistory ? sys.pair_history.data() : nullptr;
-    Deepest deepest;
-    if (collect || !split_loop(sys.particles.size())) {
-      Particles& p = sys.particles;
-      cache_near(sys);
-      const std::size_t m = overlapping(sys, hist);
-      const Box& box = sys.box;
-      // In blocks: first each pair's geometry and velocities, then its laws and sums. One pair's
-      // whole evaluation is a chain of loads, a root and divisions longer than the core's window
-      // of instructions, so pairs evaluated one after the other barely overlap; each short pass
-      // over a block does. The same arithmetic per pair, the sums in pair order: the same bits.
-      for (std::size_t t0 = 0; t0 < m; t0 += kBlock) {
-        const std::size_t t1 = std::min(m, t0 + kBlock);
-        std::size_t nb = 0;
-        for (std::size_t t = t0; t < t1; ++t) {
-          const NearPair& q = near_pairs_[touch_slot_[t]];
-          const PairConst& pc = near_const_[touch_slot_[t]];
-          if (pc.glued) continue;  // two glued grains: internal to a rigid wall
-          Staged& g = stage_[nb++];
-          g.t = static_cast<std::uint32_t>(t);
-          int kz = 0;
-          const Vec3 d = box.separation(p.x[q.i], p.x[q.j], kz);  // a register copy, not g.d: no reload
-          prepare_touching(sys, q.i, q.j, d, kz, pc, g.s);
-          g.d = d;
-        }
-        for (std::size_t b = 0; b < nb; ++b) {
-          Staged& g = stage_[b];
-          const std::size_t k = touch_[g.t];
-          const NearPair& q = near_pairs_[touch_slot_[g.t]];
-          const std::size_t i = q.i, j = q.j;
-          const double r_min = near_const_[touch_slot_[g.t]].r_min;
-          Vec3 dummy = Vec3::Zero();
-          PairForce c;
-          finish_touching(sys, g.s, g.d, hist ? hist[k] : dummy, c);
-          deepest.offer_overlap(c.delta, r_min, k);
-          p.f[i] += c.force;
-          p.f[j] -= c.force;
-          if (Tangential::kHasHistory) {
-            p.torque[i] -= p.radius[i] * c.nxf;
-            p.torque[j] -= p.radius[j] * c.nxf;
-          }
-          if (collect) collect->push_back({p.id[i], p.id[j], c.force, c.d, c.delta});
-        }
-      }
+    cache_near(sys);
+    const std::size_t count = (collect || !split_loop(sys.particles.size())) ? 1 : static_cast<std::size_t>(threads());
+    const bool same_lanes = lanes_.assign(sys.list, sys.particles.size(), count);
+    const bool prev_valid = same_lanes && touch_version_ == sys.list.version();
+    if (count == 1) {
+      Lane& l = lanes_.lane(0);
+      touching(sys, l, hist, prev_valid);
+      own_pairs<false>(sys, l, hist, collect);
     } else {
-      compute_split(sys, hist, deepest);
+#ifdef _OPENMP
+#pragma omp parallel num_threads(static_cast<int>(count))
+#endif
+      {
+#ifdef _OPENMP
+        const std::size_t t = static_cast<std::size_t>(omp_get_thread_num());
+#else
+        const std::size_t t = 0;
+#endif
+        Lane& l = lanes_.lane(t);
+        touching(sys, l, hist, prev_valid);
+        cross_pairs(sys, l, hist);
+#ifdef _OPENMP
+#pragma omp barrier
+#endif
+        for (std::size_t u = 0; u < t; ++u) add_cross(sys, lanes_.lane(u), l);
+        own_pairs<true>(sys, l, hist, nullptr);
+      }
     }
+    touch_version_ = sys.list.version();
+    Deepest deepest;
+    for (std::size_t t = 0; t < count; ++t) deepest.merge(lanes_.lane(t).deepest);
     walls(sys, collect, deepest);
     sys.deepest = deepest.resolve(sys);
     sum_groups(sys);
@@ -119,14 +115,6 @@ class ContactLoop final : public ContactForces {
     return s.scheme == ContactScheme::Consistent ? s.omega_force[i] : s.particles.omega[i];
   }
 
-  // What one pair contributes: the force on i (j gets its negative), n x F_t (each particle's
-  // torque is minus its radius times it), and for the watch and the contact output the depth,
-  // separation vector and overlap.
-  struct PairForce {
-    Vec3 force, nxf, d;
-    double depth, delta;
-  };
-
   // Each near pair's particles and sum of radii (what the overlap test reads, in one sequential
   // array) and its PairConst, rebuilt whenever near() changes: a refilter every few tens of steps.
   struct NearPair {
@@ -147,29 +135,30 @@ class ContactLoop final : public ContactForces {
     near_cache_version_ = sys.list.near_version();
   }
 
-  // The near pairs (VerletList::near: all that can touch) that overlap, in ascending order, into
-  // touch_[0, m); the histories of pairs that stopped touching are cleared. Most near pairs do not
-  // touch and which do is not predictable, so the test is a branch-free compaction. It is the
-  // arithmetic of eval_pair, so the same verdict: the separation is x_i - x_j unless an axis needs
-  // its periodic image (then Box::separation, whose shortcut gives those same bits otherwise), and
-  // a NaN distance counts as touching and fails later, as there.
-  std::size_t overlapping(const System& sys, Vec3* hist) {
-    const auto& pairs = sys.list.pairs();
+  // The lane's near pairs (VerletList::near: all that can touch) that overlap, in ascending order,
+  // into l.touch[0, m); the histories of its pairs that stopped touching are cleared. Most near
+  // pairs do not touch and which do is not predictable, so the test is a branch-free compaction.
+  // It is the arithmetic of eval_pair, so the same verdict: the separation is x_i - x_j unless an
+  // axis needs its periodic image (then Box::separation, whose shortcut gives those same bits
+  // otherwise), and a NaN distance counts as touching and fails later, as there.
+  void touching(const System& sys, Lane& l, Vec3* hist, bool prev_valid) {
     const auto& near = sys.list.near();
     const Box& box = sys.box;
     const Vec3* x = sys.particles.x.data();
     const Vec3 half = box.half_periods();
-    prev_touch_.swap(touch_);
-    std::swap(prev_touched_, touched_);
-    if (touch_.size() < near.size()) {  // grown only: no zero fill each step
-      touch_.resize(near.size());
-      touch_slot_.resize(near.size());
+    l.prev.swap(l.touch);
+    l.prev_m = l.m;
+    l.cross.clear();
+    l.deepest = Deepest{};
+    if (l.touch.size() < l.slot1 - l.slot0) {  // grown only: no zero fill each step
+      l.touch.resize(l.slot1 - l.slot0);
+      l.slot.resize(l.slot1 - l.slot0);
     }
-    std::uint32_t* out = touch_.data();
-    std::uint32_t* slot = touch_slot_.data();
+    std::uint32_t* out = l.touch.data();
+    std::uint32_t* slot = l.slot.data();
     const NearPair* q = near_pairs_.data();
     std::size_t m = 0;
-    for (std::size_t t = 0; t < near.size(); ++t) {
+    for (std::size_t t = l.slot0; t < l.slot1; ++t) {
       const std::size_t i = q[t].i, j = q[t].j;
       const double d2 = box.squared_separation(x[i], x[j], half);
       const double rs = q[t].rs;
@@ -177,24 +166,119 @@ class ContactLoop final : public ContactForces {
       slot[m] = static_cast<std::uint32_t>(t);
       m += d2 >= rs * rs ? 0 : 1;
     }
-    touched_ = m;
+    l.m = m;
     if (Tangential::kHasHistory) {
       // Only a pair that touched last step can hold a history: clear those no longer touching
-      // (both lists ascending). After a rebuild (new pair indices, histories carried over), or a
-      // step that took another path, look at every listed pair instead.
-      if (touch_version_ == sys.list.version()) {
+      // (both lists ascending). After a rebuild (new pair indices, histories carried over), or
+      // when the lanes moved, look at every listed pair of the lane instead.
+      if (prev_valid) {
         std::size_t t = 0;
-        for (std::size_t q = 0; q < prev_touched_; ++q) {
-          const std::uint32_t k = prev_touch_[q];
-          while (t < m && touch_[t] < k) ++t;
-          if (t == m || touch_[t] != k) hist[k].setZero();
+        for (std::size_t e = 0; e < l.prev_m; ++e) {
+          const std::uint32_t k = l.prev[e];
+          while (t < m && out[t] < k) ++t;
+          if (t == m || out[t] != k) hist[k].setZero();
         }
       } else {
-        clear_histories_outside(pairs.size(), touch_.data(), m, hist);
+        clear_histories_outside(l.k0, l.k1, out, m, hist);
       }
     }
-    touch_version_ = sys.list.version();
-    return m;
+  }
+
+  // Phase 1 of a lane among several: its touching pairs whose second particle a later lane owns,
+  // evaluated into l.cross in pair order.
+  void cross_pairs(const System& sys, Lane& l, Vec3* hist) {
+    for (std::size_t e = 0; e < l.m; ++e) {
+      const std::uint32_t slot = l.slot[e];
+      const NearPair& q = near_pairs_[slot];
+      const PairConst& pc = near_const_[slot];
+      if (pc.glued || q.j < l.p1) continue;
+      Vec3 dummy = Vec3::Zero();
+      int kz = 0;
+      const Vec3 d = sys.box.separation(sys.particles.x[q.i], sys.particles.x[q.j], kz);
+      Lane::Cross c;
+      c.j = q.j;
+      c.c.nxf.setZero();  // (left alone without a tangential law)
+      c.c.depth = 0;      // (not read: the watch takes delta)
+      eval_touching(sys, q.i, q.j, d, kz, pc, hist ? hist[l.touch[e]] : dummy, c.c);
+      l.deepest.offer_overlap(c.c.delta, pc.r_min, l.touch[e]);
+      l.cross.push_back(c);
+    }
+  }
+
+  // Phase 2's start: the cross forces of an earlier lane `from` on the particles `to` owns.
+  static void add_cross(System& sys, const Lane& from, const Lane& to) {
+    Particles& p = sys.particles;
+    for (const Lane::Cross& c : from.cross) {
+      if (c.j < to.p0 || c.j >= to.p1) continue;
+      p.f[c.j] -= c.c.force;
+      if (Tangential::kHasHistory) p.torque[c.j] -= p.radius[c.j] * c.c.nxf;
+    }
+  }
+
+  // A lane's own touching pairs, in blocks: first each pair's geometry and velocities, then its
+  // laws and its sums. One pair's whole evaluation is a chain of loads, a root and divisions
+  // longer than the core's window of instructions, so pairs evaluated one after the other barely
+  // overlap; each short pass over a block does. A cross pair (evaluated in phase 1) adds its
+  // buffered force to its first particle at its place in the order.
+  // (Split: one lane of several; a lone lane has no cross pairs and skips their test.)
+  template <bool Split>
+  void own_pairs(System& sys, Lane& l, Vec3* hist, std::vector<SnapshotContact>* collect) {
+    Particles& p = sys.particles;
+    const Box& box = sys.box;
+    // Locals: every force store may alias the lane's fields, which would then be reloaded.
+    const std::uint32_t* touch = l.touch.data();
+    const std::uint32_t* slots = l.slot.data();
+    const NearPair* pairs = near_pairs_.data();
+    const PairConst* consts = near_const_.data();
+    const Lane::Cross* cross = l.cross.data();
+    Lane::Staged* stage = l.stage.data();
+    const std::size_t m = l.m, p1 = l.p1;
+    Deepest deepest = l.deepest;
+    std::size_t next_cross = 0;
+    for (std::size_t t0 = 0; t0 < m; t0 += Lane::kBlock) {
+      const std::size_t t1 = std::min(m, t0 + Lane::kBlock);
+      std::size_t nb = 0;
+      for (std::size_t t = t0; t < t1; ++t) {
+        const NearPair& q = pairs[slots[t]];
+        const PairConst& pc = consts[slots[t]];
+        if (pc.glued) continue;  // two glued grains: internal to a rigid wall
+        Lane::Staged& g = stage[nb++];
+        g.t = static_cast<std::uint32_t>(t);
+        if (Split && q.j >= p1) {
+          g.cross = static_cast<std::int32_t>(next_cross++);
+          continue;
+        }
+        g.cross = -1;
+        int kz = 0;
+        const Vec3 d = box.separation(p.x[q.i], p.x[q.j], kz);  // a register copy, not g.d: no reload
+        prepare_touching(sys, q.i, q.j, d, kz, pc, g.s);
+        g.d = d;
+      }
+      for (std::size_t b = 0; b < nb; ++b) {
+        Lane::Staged& g = stage[b];
+        const std::size_t k = touch[g.t];
+        const NearPair& q = pairs[slots[g.t]];
+        const std::size_t i = q.i, j = q.j;
+        if (Split && g.cross >= 0) {
+          const PairForce& c = cross[g.cross].c;
+          p.f[i] += c.force;
+          if (Tangential::kHasHistory) p.torque[i] -= p.radius[i] * c.nxf;
+          continue;
+        }
+        Vec3 dummy = Vec3::Zero();
+        PairForce c;
+        finish_touching(sys, g.s, g.d, hist ? hist[k] : dummy, c);
+        deepest.offer_overlap(c.delta, consts[slots[g.t]].r_min, k);
+        p.f[i] += c.force;
+        p.f[j] -= c.force;
+        if (Tangential::kHasHistory) {
+          p.torque[i] -= p.radius[i] * c.nxf;
+          p.torque[j] -= p.radius[j] * c.nxf;
+        }
+        if (collect) collect->push_back({p.id[i], p.id[j], c.force, c.d, c.delta});
+      }
+    }
+    l.deepest = deepest;
   }
 
   // The pair (i, j) with tangential history xi: false (and xi cleared) when the particles do not
@@ -266,80 +350,6 @@ class ContactLoop final : public ContactForces {
     if (Tangential::kHasHistory) out.nxf = s.n.cross(ft);
     out.d = d;
     out.delta = s.delta;
-  }
-
-  // The threaded pair pass, one parallel region: evaluate the near pairs into buf_ (one slot per
-  // near pair; each history is its pair's own), then gather per particle over its near pairs in
-  // ascending order (each particle writes only itself): the serial path's sums, term by term.
-  void compute_split(System& sys, Vec3* hist, Deepest& deepest) {
-    const auto& pairs = sys.list.pairs();
-    const auto& near = sys.list.near();
-    const std::size_t nn = near.size(), n = sys.particles.size();
-    if (incident_version_ != sys.list.near_version() || incident_start_.size() != n + 1) index_near(sys);
-    cache_near(sys);
-    touch_version_ = ~std::uint64_t{0};  // the serial path's record of last step's contacts is not kept here
-    if (Tangential::kHasHistory && clean_version_ != sys.list.version()) {
-      // After a rebuild, a history carried over to a pair outside near() (apart) is cleared, as
-      // the serial path does; near pairs are cleared by eval_pair when apart.
-      clear_histories_outside(pairs.size(), near.data(), nn, hist);
-      clean_version_ = sys.list.version();
-    }
-    buf_.resize(nn);
-    live_.resize(nn);
-    Particles& p = sys.particles;
-#ifdef _OPENMP
-#pragma omp parallel
-#endif
-    {
-      Deepest mine;
-#ifdef _OPENMP
-#pragma omp for schedule(static)
-#endif
-      for (std::size_t t = 0; t < nn; ++t) {
-        const std::size_t k = near[t];
-        Vec3 dummy = Vec3::Zero();
-        live_[t] = eval_pair(sys, near_pairs_[t].i, near_pairs_[t].j, &near_const_[t], hist ? hist[k] : dummy, buf_[t]);
-        if (live_[t]) mine.offer(buf_[t].depth, k);
-      }
-      // (the loop's implicit barrier: the gather reads every slot)
-#ifdef _OPENMP
-#pragma omp critical(demcheck_deepest)
-#endif
-      deepest.merge(mine);
-#ifdef _OPENMP
-#pragma omp for schedule(static)
-#endif
-      for (std::size_t i = 0; i < n; ++i) {
-        for (std::uint32_t e = incident_start_[i]; e < incident_start_[i + 1]; ++e) {
-          const std::uint32_t t = incident_[e] >> 1;
-          if (!live_[t]) continue;
-          if (incident_[e] & 1u) p.f[i] -= buf_[t].force;
-          else p.f[i] += buf_[t].force;
-          if (Tangential::kHasHistory) p.torque[i] -= p.radius[i] * buf_[t].nxf;
-        }
-      }
-    }
-  }
-
-  // For each particle, its near pairs in ascending order, as 2 t (first of the pair) or 2 t + 1
-  // (second), t the slot in near(); rebuilt when near() changes.
-  void index_near(const System& sys) {
-    const auto& pairs = sys.list.pairs();
-    const auto& near = sys.list.near();
-    const std::size_t n = sys.particles.size();
-    incident_start_.assign(n + 1, 0);
-    for (const std::uint32_t k : near) {
-      ++incident_start_[pairs[k].first + 1];
-      ++incident_start_[pairs[k].second + 1];
-    }
-    for (std::size_t i = 0; i < n; ++i) incident_start_[i + 1] += incident_start_[i];
-    incident_.resize(2 * near.size());
-    std::vector<std::uint32_t> fill(incident_start_.begin(), incident_start_.end() - 1);
-    for (std::size_t t = 0; t < near.size(); ++t) {
-      incident_[fill[pairs[near[t]].first]++] = static_cast<std::uint32_t>(2 * t);
-      incident_[fill[pairs[near[t]].second]++] = static_cast<std::uint32_t>(2 * t + 1);
-    }
-    incident_version_ = sys.list.near_version();
   }
 
   // The reference path's pair: evaluated and applied at once.
@@ -449,27 +459,14 @@ class ContactLoop final : public ContactForces {
   Normal normal_;
   Tangential tang_;
   double wall_y_;
-  // The serial pass's block (compute): a pair's first part, staged for its second.
-  static constexpr std::size_t kBlock = 32;
-  struct Staged {
-    ContactState s;
-    Vec3 d;
-    std::uint32_t t;  // its slot in touch_
-  };
-  std::array<Staged, kBlock> stage_;
-  // Scratch of the threaded and wall passes (kept between steps to avoid reallocating).
-  std::vector<PairForce> buf_, wall_buf_;
-  std::vector<std::uint8_t> live_, wall_live_;
+  Lanes lanes_;  // the pair pass's lanes, each with its scratch
+  std::uint64_t touch_version_ = ~std::uint64_t{0};  // list version the lanes' touch lists index
+  // Scratch of the wall pass (kept between steps to avoid reallocating).
+  std::vector<PairForce> wall_buf_;
+  std::vector<std::uint8_t> wall_live_;
   std::vector<NearPair> near_pairs_;  // cache_near
   std::vector<PairConst> near_const_;
   std::uint64_t near_cache_version_ = ~std::uint64_t{0};
-  std::vector<std::uint32_t> touch_slot_;  // the near() slot of each touch_ entry, this step
-  std::vector<std::uint32_t> touch_, prev_touch_;  // overlapping near pairs, this step and the last,
-  std::size_t touched_ = 0, prev_touched_ = 0;      // in their first touched_ and prev_touched_ slots
-  std::uint64_t touch_version_ = ~std::uint64_t{0};  // list version touch_ indexes
-  std::vector<std::uint32_t> incident_start_, incident_;
-  std::uint64_t incident_version_ = ~std::uint64_t{0};  // near_version() the index is of
-  std::uint64_t clean_version_ = ~std::uint64_t{0};     // list version whose far histories are cleared
 };
 
 template <class Normal>

@@ -37,15 +37,20 @@ namespace demcheck {
 // must touch only element i's data.
 template <class Body>
 inline void parallel_for(std::size_t n, const Body& body) {
+  // A local copy the compiler can keep in registers: Eigen's packet stores may alias anything,
+  // so the fields of a body seen through a reference would be reloaded after every store (each
+  // thread takes its own copy: through the shared one, two threads ran a pass no faster than one).
 #ifdef _OPENMP
   if (split_loop(n)) {
-#pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < n; ++i) body(i);
+#pragma omp parallel
+    {
+      Body local = body;
+#pragma omp for schedule(static)
+      for (std::size_t i = 0; i < n; ++i) local(i);
+    }
     return;
   }
 #endif
-  // A local copy the compiler can keep in registers: Eigen's packet stores may alias anything,
-  // so the fields of a body seen through a reference would be reloaded after every store.
   Body local = body;
   for (std::size_t i = 0; i < n; ++i) local(i);
 }

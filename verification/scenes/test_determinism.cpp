@@ -101,7 +101,7 @@ std::size_t expect_same_frames(const std::vector<Snapshot>& a, const std::vector
 
 // The golden 2D shear cell (glued rough walls, pressure-controlled damped top wall, history
 // contacts) with the viscous drag of the suspensions, shortened: every threaded loop of a step
-// (kick, drift, skin check, pair pass and gather, drag) is exercised, and the contact-collecting
+// (kick, drift, skin check, the pair pass in lanes with its cross pairs, drag) is exercised, and the contact-collecting
 // output steps go through the one-thread path in between.
 std::string wall_cell() {
   std::string t;
