@@ -218,25 +218,72 @@ void VerletList::refresh_near(const Box& box, const std::vector<Vec3>& x, const 
   // for a pair that needs it: Box::separation's shortcut gives the same bits otherwise.
   std::vector<std::uint32_t> fresh(pairs_.size());
   const Vec3 half = box.half_periods();
+  const double near_skin = near_skin_;
+  const Pair* pairs = pairs_.data();
+  // Pairs [k0, k1) compacted into fresh from k0 on; returns how many are in, and counts the
+  // touching ones.
+  const auto filter = [&](std::size_t k0, std::size_t k1, std::size_t& touching) {
+    std::uint32_t* out = fresh.data() + k0;
+    std::size_t m = 0, touch = 0;
+    for (std::size_t k = k0; k < k1; ++k) {
+      const std::size_t i = static_cast<std::size_t>(pairs[k].first), j = static_cast<std::size_t>(pairs[k].second);
+      const double d2 = box.squared_separation(x[i], x[j], half);
+      const double rs = radius[i] + radius[j], reach = rs + near_skin;
+      // A NaN distance stays in, as the contact loop treats it as touching.
+      out[m] = static_cast<std::uint32_t>(k);
+      m += d2 >= reach * reach ? 0 : 1;
+      touch += d2 < rs * rs ? 1 : 0;
+    }
+    touching = touch;
+    return m;
+  };
+  // Near pairs in [k0, k1) that left (both lists ascending: near_ from e0, fresh's [f0, f1)):
+  // apart, so their history is cleared.
+  const auto clear_left = [&](std::size_t k1, std::size_t e0, std::size_t f0, std::size_t f1) {
+    std::size_t t = f0;
+    for (std::size_t e = e0; e < near_.size() && near_[e] < k1; ++e) {
+      const std::uint32_t k = near_[e];
+      while (t < f1 && fresh[t] < k) ++t;
+      if ((t == f1 || fresh[t] != k) && k < history->size()) (*history)[k].setZero();
+    }
+  };
   std::size_t m = 0, touching = 0;
-  for (std::size_t k = 0; k < pairs_.size(); ++k) {
-    const std::size_t i = static_cast<std::size_t>(pairs_[k].first), j = static_cast<std::size_t>(pairs_[k].second);
-    const double d2 = box.squared_separation(x[i], x[j], half);
-    const double rs = radius[i] + radius[j], reach = rs + near_skin_;
-    // A NaN distance stays in, as the contact loop treats it as touching.
-    fresh[m] = static_cast<std::uint32_t>(k);
-    m += d2 >= reach * reach ? 0 : 1;
-    touching += d2 < rs * rs ? 1 : 0;
-  }
-  fresh.resize(m);
-  if (had && history) {
-    // near pairs that left (both lists ascending): apart, so their history is cleared
-    std::size_t t = 0;
-    for (const std::uint32_t k : near_) {
-      while (t < m && fresh[t] < k) ++t;
-      if ((t == m || fresh[t] != k) && k < history->size()) (*history)[k].setZero();
+  if (!split_loop(pairs_.size())) {
+    m = filter(0, pairs_.size(), touching);
+    if (had && history) clear_left(pairs_.size(), 0, 0, m);
+  } else {
+    // In chunks of the pair range, one a thread, each compacted in place; then the chunks are
+    // moved together: the same list as one pass gives.
+    std::vector<std::size_t> count(static_cast<std::size_t>(threads()) + 1, 0), touch(count.size(), 0);
+#ifdef _OPENMP
+#pragma omp parallel num_threads(threads())
+#endif
+    {
+      std::size_t nt = 1, t = 0;
+#ifdef _OPENMP
+      nt = static_cast<std::size_t>(omp_get_num_threads());
+      t = static_cast<std::size_t>(omp_get_thread_num());
+#endif
+      const std::size_t k0 = pairs_.size() * t / nt, k1 = pairs_.size() * (t + 1) / nt;
+      count[t] = filter(k0, k1, touch[t]);
+      if (had && history) {
+        const std::size_t e0 = static_cast<std::size_t>(std::lower_bound(near_.begin(), near_.end(), k0) - near_.begin());
+        clear_left(k1, e0, k0, k0 + count[t]);
+      }
+#ifdef _OPENMP
+#pragma omp barrier
+#pragma omp single
+#endif
+      for (std::size_t u = 0; u < nt; ++u) {
+        const std::size_t k0u = pairs_.size() * u / nt;
+        if (k0u != m) std::copy(fresh.begin() + static_cast<std::ptrdiff_t>(k0u), fresh.begin() + static_cast<std::ptrdiff_t>(k0u + count[u]),
+                                fresh.begin() + static_cast<std::ptrdiff_t>(m));
+        m += count[u];
+        touching += touch[u];
+      }
     }
   }
+  fresh.resize(m);
   near_.swap(fresh);
   ++near_stamp_;
   near_version_ = version_;
