@@ -106,29 +106,33 @@ void VelocityVerlet::first_pass() {
   const Vec3 *fp = s.f_prev.data(), *tp = s.t_prev.data();
   // By value: Eigen's packet stores may alias anything, so captured references would be
   // reloaded from the closure after every store. always_inline: GCC otherwise calls this body
-  // once a particle (0.82x on shear3d_le). The two v additions stay together: interleaved with
-  // omega's (each store may alias the other array) the pass ran 0.87x (docs/benchmarks.md).
+  // once a particle (0.82x on shear3d_le). The new v and omega are formed in registers and stored
+  // once: v += dv; v += dv through memory stored and reloaded each (the loop ran 1.38x longer in
+  // isolation; docs/benchmarks.md). (v + dv) + dv is the same sum, so the same bits.
   parallel_for(p.size(), [=, &s](std::size_t i) __attribute__((always_inline)) {
+    Vec3 vn, wn;
     if (group[i] < 0) {
+      vn = v[i];
+      wn = w[i];
       if (Fused) {
         const Vec3 dv = h * im[i] * f[i], dw = h * ii[i] * tq[i];
-        v[i] += dv;
-        v[i] += dv;
-        w[i] += dw;
-        w[i] += dw;
+        vn = (vn + dv) + dv;
+        wn = (wn + dw) + dw;
       } else {
-        v[i] += h * im[i] * f[i];
-        w[i] += h * ii[i] * tq[i];
+        vn = vn + h * im[i] * f[i];
+        wn = wn + h * ii[i] * tq[i];
       }
     } else {
-      v[i] = s.groups[group[i]].velocity;
-      w[i].setZero();
+      vn = s.groups[group[i]].velocity;
+      wn.setZero();
     }
+    v[i] = vn;
+    w[i] = wn;
     if (Consistent) {
-      vf[i] = v[i] + h * im[i] * (2.0 * f[i] - fp[i]);
-      wf[i] = w[i] + h * ii[i] * (2.0 * tq[i] - tp[i]);
+      vf[i] = vn + h * im[i] * (2.0 * f[i] - fp[i]);
+      wf[i] = wn + h * ii[i] * (2.0 * tq[i] - tp[i]);
     }
-    x[i] += dt * v[i];
+    x[i] += dt * vn;
     if (!Consistent) {
       f[i].setZero();
       tq[i].setZero();
