@@ -7,6 +7,7 @@
 #include <unordered_map>
 
 #include "core/forces/contact_pass_parts.hpp"
+#include "core/forces/wall_candidates.hpp"
 #include "core/system/system.hpp"
 #include "core/util/threads.hpp"
 
@@ -365,8 +366,9 @@ class ContactLoop final : public ContactForces {
     }
   }
 
-  // Particle-wall contacts, wall by wall. Each particle's force is evaluated (in parallel when the
-  // loop is split: a particle and its wall history are its own) into wall_buf_, then added to the
+  // Particle-wall contacts, wall by wall, over the particles that can touch it (WallCandidates;
+  // all of them when it says so). Each particle's force is evaluated (in parallel when the loop
+  // is split: a particle and its wall history are its own) into wall_buf_, then added to the
   // particle and summed onto the wall in particle order, as one thread would.
   void walls(System& sys, std::vector<SnapshotContact>* collect, Deepest& deepest) {
     Particles& p = sys.particles;
@@ -378,13 +380,17 @@ class ContactLoop final : public ContactForces {
       Wall& wall = sys.walls[w];
       wall.force.setZero();
       Vec3* hist = Tangential::kHasHistory ? sys.wall_history[w].data() : nullptr;
-      const auto eval = [&](std::size_t i, Deepest& best) {
+      const std::vector<std::uint32_t>* some = wall_candidates_.get(sys, w);
+      const std::uint32_t* member = some ? some->data() : nullptr;
+      const std::size_t count = some ? some->size() : n;
+      const auto eval = [&](std::size_t e, Deepest& best) {
+        const std::size_t i = member ? member[e] : e;
         wall_live_[i] = p.is_free(i) && eval_wall_contact(sys, wall, i, hist, wall_buf_[i]);
         if (wall_live_[i]) best.offer(wall_buf_[i].depth, base + w * n + i);
       };
-      if (collect || !split_loop(n)) {
+      if (collect || !split_loop(count)) {
         // A plain loop: an OpenMP region whose if() is false still calls its body out of line.
-        for (std::size_t i = 0; i < n; ++i) eval(i, deepest);
+        for (std::size_t e = 0; e < count; ++e) eval(e, deepest);
       } else {
 #ifdef _OPENMP
 #pragma omp parallel
@@ -394,14 +400,15 @@ class ContactLoop final : public ContactForces {
 #ifdef _OPENMP
 #pragma omp for schedule(static) nowait
 #endif
-          for (std::size_t i = 0; i < n; ++i) eval(i, mine);
+          for (std::size_t e = 0; e < count; ++e) eval(e, mine);
 #ifdef _OPENMP
 #pragma omp critical(demcheck_deepest)
 #endif
           deepest.merge(mine);
         }
       }
-      for (std::size_t i = 0; i < n; ++i) {
+      for (std::size_t e = 0; e < count; ++e) {
+        const std::size_t i = member ? member[e] : e;
         if (!wall_live_[i]) continue;
         const PairForce& c = wall_buf_[i];
         p.f[i] += c.force;
@@ -461,7 +468,8 @@ class ContactLoop final : public ContactForces {
   double wall_y_;
   Lanes lanes_;  // the pair pass's lanes, each with its scratch
   std::uint64_t touch_version_ = ~std::uint64_t{0};  // list version the lanes' touch lists index
-  // Scratch of the wall pass (kept between steps to avoid reallocating).
+  // The wall pass's candidates, and its scratch (kept between steps to avoid reallocating).
+  contact_pass::WallCandidates wall_candidates_;
   std::vector<PairForce> wall_buf_;
   std::vector<std::uint8_t> wall_live_;
   std::vector<NearPair> near_pairs_;  // cache_near
