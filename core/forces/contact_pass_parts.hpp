@@ -165,6 +165,14 @@ inline void clear_histories_outside(std::size_t k0, std::size_t k1, const std::u
   }
 }
 
+// Velocities the dashpots see (v_force) and the ones that grow the history (v, half step).
+inline const Vec3& vf(const System& s, std::size_t i) {
+  return s.scheme == ContactScheme::Consistent ? s.v_force[i] : s.particles.v[i];
+}
+inline const Vec3& wf(const System& s, std::size_t i) {
+  return s.scheme == ContactScheme::Consistent ? s.omega_force[i] : s.particles.omega[i];
+}
+
 // Sub-step event correction (Consistent scheme). Velocity Verlet applies the force of step n+1
 // over [t_{n+1} - dt/2, t_{n+1} + dt/2]. A contact force that switches on (or off) at the
 // geometric contact time t0 inside a step -- the dashpot force jumps there -- is then applied

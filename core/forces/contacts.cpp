@@ -7,7 +7,7 @@
 #include <unordered_map>
 
 #include "core/forces/contact_pass_parts.hpp"
-#include "core/forces/wall_candidates.hpp"
+#include "core/forces/wall_pass.hpp"
 #include "core/system/system.hpp"
 #include "core/util/threads.hpp"
 
@@ -27,11 +27,14 @@ using contact_pass::PairForce;
 using contact_pass::clear_histories_outside;
 using contact_pass::event_weight;
 using contact_pass::pair_const;
+using contact_pass::WallPass;
+using contact_pass::vf;
+using contact_pass::wf;
 
 template <class Normal, class Tangential>
 class ContactLoop final : public ContactForces {
  public:
-  ContactLoop(const Normal& n, const Tangential& t, double wall_y) : normal_(n), tang_(t), wall_y_(wall_y) {}
+  ContactLoop(const Normal& n, const Tangential& t, double wall_y) : normal_(n), tang_(t), walls_(n, t, wall_y) {}
 
   // The pair pass in lanes (contact_pass::Lanes): lane t owns a range of particles and the near
   // pairs whose first particle it owns (the list is sorted by pair, so both are contiguous). A
@@ -78,7 +81,7 @@ class ContactLoop final : public ContactForces {
     touch_version_ = sys.list.version();
     Deepest deepest;
     for (std::size_t t = 0; t < count; ++t) deepest.merge(lanes_.lane(t).deepest);
-    walls(sys, collect, deepest);
+    walls_.compute(sys, collect, deepest);
     sys.deepest = deepest.resolve(sys);
     sum_groups(sys);
   }
@@ -98,7 +101,7 @@ class ContactLoop final : public ContactForces {
       }
     std::vector<std::vector<Vec3>> saved = sys.wall_history;
     Deepest ignored;
-    walls(sys, nullptr, ignored);
+    walls_.compute(sys, nullptr, ignored);
     sys.wall_history.swap(saved);
     sum_groups(sys);
   }
@@ -106,14 +109,6 @@ class ContactLoop final : public ContactForces {
  private:
   static std::uint64_t key(std::size_t i, std::size_t j) {
     return (static_cast<std::uint64_t>(i) << 32) | static_cast<std::uint64_t>(j);
-  }
-
-  // Velocities the dashpots see (v_force) and the ones that grow the history (v, half step).
-  static const Vec3& vf(const System& s, std::size_t i) {
-    return s.scheme == ContactScheme::Consistent ? s.v_force[i] : s.particles.v[i];
-  }
-  static const Vec3& wf(const System& s, std::size_t i) {
-    return s.scheme == ContactScheme::Consistent ? s.omega_force[i] : s.particles.omega[i];
   }
 
   // Each near pair's particles and sum of radii (what the overlap test reads, in one sequential
@@ -366,96 +361,6 @@ class ContactLoop final : public ContactForces {
     }
   }
 
-  // Particle-wall contacts, wall by wall, over the particles that can touch it (WallCandidates;
-  // all of them when it says so). Each particle's force is evaluated (in parallel when the loop
-  // is split: a particle and its wall history are its own) into wall_buf_, then added to the
-  // particle and summed onto the wall in particle order, as one thread would.
-  void walls(System& sys, std::vector<SnapshotContact>* collect, Deepest& deepest) {
-    Particles& p = sys.particles;
-    const std::size_t n = p.size(), base = sys.list.pairs().size();
-    if (sys.walls.empty()) return;  // no scratch of 89 bytes a particle for nothing
-    wall_buf_.resize(n);
-    wall_live_.resize(n);
-    for (std::size_t w = 0; w < sys.walls.size(); ++w) {
-      Wall& wall = sys.walls[w];
-      wall.force.setZero();
-      Vec3* hist = Tangential::kHasHistory ? sys.wall_history[w].data() : nullptr;
-      const std::vector<std::uint32_t>* some = wall_candidates_.get(sys, w);
-      const std::uint32_t* member = some ? some->data() : nullptr;
-      const std::size_t count = some ? some->size() : n;
-      const auto eval = [&](std::size_t e, Deepest& best) {
-        const std::size_t i = member ? member[e] : e;
-        wall_live_[i] = p.is_free(i) && eval_wall_contact(sys, wall, i, hist, wall_buf_[i]);
-        if (wall_live_[i]) best.offer(wall_buf_[i].depth, base + w * n + i);
-      };
-      if (collect || !split_loop(count)) {
-        // A plain loop: an OpenMP region whose if() is false still calls its body out of line.
-        for (std::size_t e = 0; e < count; ++e) eval(e, deepest);
-      } else {
-#ifdef _OPENMP
-#pragma omp parallel
-#endif
-        {
-          Deepest mine;
-#ifdef _OPENMP
-#pragma omp for schedule(static) nowait
-#endif
-          for (std::size_t e = 0; e < count; ++e) eval(e, mine);
-#ifdef _OPENMP
-#pragma omp critical(demcheck_deepest)
-#endif
-          deepest.merge(mine);
-        }
-      }
-      for (std::size_t e = 0; e < count; ++e) {
-        const std::size_t i = member ? member[e] : e;
-        if (!wall_live_[i]) continue;
-        const PairForce& c = wall_buf_[i];
-        p.f[i] += c.force;
-        wall.force -= c.force;
-        if (Tangential::kHasHistory) p.torque[i] -= p.radius[i] * c.nxf;
-        if (collect) collect->push_back({p.id[i], -1 - static_cast<std::int64_t>(w), c.force, c.d, c.delta});
-      }
-    }
-  }
-
-  bool eval_wall_contact(const System& sys, const Wall& wall, std::size_t i, Vec3* hist, PairForce& out) const {
-    const Particles& p = sys.particles;
-    ContactState s;
-    if (wall.surely_apart(p.x[i], p.radius[i])) {
-      if (hist) hist[i].setZero();
-      return false;
-    }
-    const double h = wall.distance(p.x[i], s.n);
-    if (h >= p.radius[i]) {
-      if (hist) hist[i].setZero();
-      return false;
-    }
-    s.delta = p.radius[i] - h;
-    s.dt = sys.dt;
-    s.r_eff = p.radius[i];
-    s.m_eff = p.mass[i];
-    // The wall's material velocity at the surface point under the grain (a turning wall slides).
-    const Vec3 vw = wall.rotates() ? wall.surface_velocity(p.x[i] - h * s.n) : wall.velocity;
-    s.v_incr = p.v[i] - vw - (p.radius[i] * p.omega[i]).cross(s.n);
-    s.same_velocity = sys.scheme != ContactScheme::Consistent;
-    s.v_force = s.same_velocity ? s.v_incr : Vec3(vf(sys, i) - vw - (p.radius[i] * wf(sys, i)).cross(s.n));
-    Vec3 dummy = Vec3::Zero();
-    const NormalResult nr = eval_wall(s);
-    const Vec3 ft = tang_.eval(s, nr, hist ? hist[i] : dummy);
-    out.force = (nr.fn + (event_weight(sys, s) - 1.0) * nr.jump) * s.n + ft;
-    if (Tangential::kHasHistory) out.nxf = s.n.cross(ft);
-    out.d = h * s.n;
-    out.delta = s.delta;
-    out.depth = s.delta / p.radius[i];
-    return true;
-  }
-
-  NormalResult eval_wall(const ContactState& s) const {
-    if constexpr (std::is_same_v<Normal, NormalHertz>) return normal_.eval(s, wall_y_);
-    else return normal_.eval(s);
-  }
-
   static void sum_groups(System& sys) {
     for (RigidGroup& g : sys.groups) g.force.setZero();
     const Particles& p = sys.particles;
@@ -465,13 +370,9 @@ class ContactLoop final : public ContactForces {
 
   Normal normal_;
   Tangential tang_;
-  double wall_y_;
+  WallPass<Normal, Tangential> walls_;
   Lanes lanes_;  // the pair pass's lanes, each with its scratch
   std::uint64_t touch_version_ = ~std::uint64_t{0};  // list version the lanes' touch lists index
-  // The wall pass's candidates, and its scratch (kept between steps to avoid reallocating).
-  contact_pass::WallCandidates wall_candidates_;
-  std::vector<PairForce> wall_buf_;
-  std::vector<std::uint8_t> wall_live_;
   std::vector<NearPair> near_pairs_;  // cache_near
   std::vector<PairConst> near_const_;
   std::uint64_t near_cache_version_ = ~std::uint64_t{0};
