@@ -118,7 +118,9 @@ class Lanes {
       Lane& l = lanes_[t];
       const std::size_t slot0 = first_at_least(nn, p0[t], [&](std::size_t s) { return pairs[near[s]].first; });
       const std::size_t k0 = first_at_least(pairs.size(), p0[t], [&](std::size_t k) { return pairs[k].first; });
-      same = same && l.p0 == p0[t] && l.p1 == p0[t + 1] && l.slot0 == slot0 && l.k0 == k0;
+      // (the slots move at every refilter; a lane's record of touching pairs holds pair indices,
+      // valid while its pairs [k0, k1) are the same)
+      same = same && l.p0 == p0[t] && l.p1 == p0[t + 1] && l.k0 == k0;
       l.p0 = p0[t];
       l.p1 = p0[t + 1];
       l.slot0 = slot0;
@@ -128,7 +130,7 @@ class Lanes {
         lanes_[t - 1].k1 = k0;
       }
     }
-    same = same && lanes_[count - 1].slot1 == nn && lanes_[count - 1].k1 == pairs.size();
+    same = same && lanes_[count - 1].k1 == pairs.size();
     lanes_[count - 1].slot1 = nn;
     lanes_[count - 1].k1 = pairs.size();
     version_ = list.near_version();

@@ -63,19 +63,26 @@ class ContactLoop final : public ContactForces {
 #pragma omp parallel num_threads(static_cast<int>(count))
 #endif
       {
+        // The team may be smaller than asked (OMP_THREAD_LIMIT, OMP_DYNAMIC, a nested region):
+        // each thread takes lanes in strides, so every lane runs whatever the team's size.
+        std::size_t first = 0, stride = 1;
 #ifdef _OPENMP
-        const std::size_t t = static_cast<std::size_t>(omp_get_thread_num());
-#else
-        const std::size_t t = 0;
+        first = static_cast<std::size_t>(omp_get_thread_num());
+        stride = static_cast<std::size_t>(omp_get_num_threads());
 #endif
-        Lane& l = lanes_.lane(t);
-        touching(sys, l, hist, prev_valid);
-        cross_pairs(sys, l, hist);
+        for (std::size_t t = first; t < count; t += stride) {
+          Lane& l = lanes_.lane(t);
+          touching(sys, l, hist, prev_valid);
+          cross_pairs(sys, l, hist);
+        }
 #ifdef _OPENMP
 #pragma omp barrier
 #endif
-        for (std::size_t u = 0; u < t; ++u) add_cross(sys, lanes_.lane(u), l);
-        own_pairs<true>(sys, l, hist, nullptr);
+        for (std::size_t t = first; t < count; t += stride) {
+          Lane& l = lanes_.lane(t);
+          for (std::size_t u = 0; u < t; ++u) add_cross(sys, lanes_.lane(u), l);
+          own_pairs<true>(sys, l, hist, nullptr);
+        }
       }
     }
     touch_version_ = sys.list.version();
@@ -101,7 +108,7 @@ class ContactLoop final : public ContactForces {
       }
     std::vector<std::vector<Vec3>> saved = sys.wall_history;
     Deepest ignored;
-    walls_.compute(sys, nullptr, ignored);
+    walls_.compute(sys, nullptr, ignored, /*every=*/true);
     sys.wall_history.swap(saved);
     sum_groups(sys);
   }
@@ -146,10 +153,8 @@ class ContactLoop final : public ContactForces {
     l.prev_m = l.m;
     l.cross.clear();
     l.deepest = Deepest{};
-    if (l.touch.size() < l.slot1 - l.slot0) {  // grown only: no zero fill each step
-      l.touch.resize(l.slot1 - l.slot0);
-      l.slot.resize(l.slot1 - l.slot0);
-    }
+    if (l.touch.size() < l.slot1 - l.slot0) l.touch.resize(l.slot1 - l.slot0);  // grown only: no zero fill each step
+    if (l.slot.size() < l.slot1 - l.slot0) l.slot.resize(l.slot1 - l.slot0);     // (touch and prev swap, slot does not)
     std::uint32_t* out = l.touch.data();
     std::uint32_t* slot = l.slot.data();
     const NearPair* q = near_pairs_.data();

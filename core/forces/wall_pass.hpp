@@ -25,7 +25,9 @@ class WallPass {
   // all of them when it says so). Each particle's force is evaluated (in parallel when the loop
   // is split: a particle and its wall history are its own) into buf_, then added to the
   // particle and summed onto the wall in particle order, as one thread would.
-  void compute(System& sys, std::vector<SnapshotContact>* collect, Deepest& deepest) {
+  // `every`: evaluate every particle, candidates untouched (the reference path, which must not
+  // lean on the optimisation it checks).
+  void compute(System& sys, std::vector<SnapshotContact>* collect, Deepest& deepest, bool every = false) {
     Particles& p = sys.particles;
     const std::size_t n = p.size(), base = sys.list.pairs().size();
     if (sys.walls.empty()) return;  // no scratch of 89 bytes a particle for nothing
@@ -35,7 +37,7 @@ class WallPass {
       Wall& wall = sys.walls[w];
       wall.force.setZero();
       Vec3* hist = Tangential::kHasHistory ? sys.wall_history[w].data() : nullptr;
-      const std::vector<std::uint32_t>* some = candidates_.get(sys, w);
+      const std::vector<std::uint32_t>* some = every ? nullptr : candidates_.get(sys, w);
       const std::uint32_t* member = some ? some->data() : nullptr;
       const std::size_t count = some ? some->size() : n;
       const auto eval = [&](std::size_t e, Deepest& best) {

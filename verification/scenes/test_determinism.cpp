@@ -12,6 +12,10 @@
 #include "core/scene/embedded.hpp"
 #include "core/util/threads.hpp"
 
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
 using namespace demcheck;
 
 namespace {
@@ -148,4 +152,30 @@ TEST(Determinism, ThreadCountDoesNotChangeTheOutput) {
     }
     EXPECT_NE(one.front().position, one.back().position) << name << ": the particles must move";
   }
+}
+
+// OpenMP may give a region fewer threads than asked (OMP_THREAD_LIMIT, OMP_DYNAMIC, or a region
+// inside an active one, as here). The pair pass then still has threads() lanes to run; every
+// lane must run, or their pairs lose their forces.
+TEST(Determinism, ATeamSmallerThanAskedGivesTheSameOutput) {
+  if (!threads_available()) GTEST_SKIP() << "built without OpenMP: one thread only";
+  // The settling scene's first 0.6 time units, grains colliding as they fall. (Short: every
+  // region inside another costs libgomp a team of its own, some 50 times a plain loop's time.)
+  std::string text = kSettling;
+  text.replace(text.find("duration: 6"), 11, "duration: 0.6");
+  text.replace(text.find("every: 1.0"), 10, "every: 0.1");
+  const std::string dir = ::testing::TempDir();
+  const auto one = run_to(text, dir + "/team_1.h5", 1);
+  std::vector<Snapshot> starved;
+#ifdef _OPENMP
+  // Inside an active region (two threads, one of them running the scene) with one active level
+  // allowed, every region of the run gets a team of one.
+  const int levels = omp_get_max_active_levels();
+  omp_set_max_active_levels(1);
+#pragma omp parallel num_threads(2)
+#pragma omp single
+  starved = run_to(text, dir + "/team_n.h5", 3);  // three lanes, a team of one
+  omp_set_max_active_levels(levels);
+#endif
+  EXPECT_GT(expect_same_frames(one, starved, "3 lanes on a team of 1"), 100u) << "too few contacts to exercise the lanes";
 }
