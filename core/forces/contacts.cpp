@@ -11,10 +11,6 @@
 #include "core/system/system.hpp"
 #include "core/util/threads.hpp"
 
-#ifdef _OPENMP
-#include <omp.h>
-#endif
-
 namespace demcheck {
 
 namespace {
@@ -65,11 +61,8 @@ class ContactLoop final : public ContactForces {
       {
         // The team may be smaller than asked (OMP_THREAD_LIMIT, OMP_DYNAMIC, a nested region):
         // each thread takes lanes in strides, so every lane runs whatever the team's size.
-        std::size_t first = 0, stride = 1;
-#ifdef _OPENMP
-        first = static_cast<std::size_t>(omp_get_thread_num());
-        stride = static_cast<std::size_t>(omp_get_num_threads());
-#endif
+        const TeamPlace me = team_place();
+        const std::size_t first = me.index, stride = me.size;
         for (std::size_t t = first; t < count; t += stride) {
           Lane& l = lanes_.lane(t);
           touching(sys, l, hist, prev_valid);

@@ -7,10 +7,6 @@
 
 #include "core/util/threads.hpp"
 
-#ifdef _OPENMP
-#include <omp.h>
-#endif
-
 namespace demcheck {
 
 void VerletList::build(const Box& box, const std::vector<Vec3>& x, const std::vector<double>& radius,
@@ -129,12 +125,8 @@ void largest_displacement(const std::vector<Vec3>& x, const std::vector<Vec3>& r
 #pragma omp parallel reduction(max : max2, rm) reduction(|| : broken)
 #endif
     {
-      std::size_t lo = 0, hi = n;
-#ifdef _OPENMP
-      const std::size_t nt = static_cast<std::size_t>(omp_get_num_threads()), t = static_cast<std::size_t>(omp_get_thread_num());
-      lo = n * t / nt;
-      hi = n * (t + 1) / nt;
-#endif
+      const TeamPlace me = team_place();
+      const std::size_t lo = n * me.index / me.size, hi = n * (me.index + 1) / me.size;
       const Reach mine = largest_range(px, pr, radius.data(), lo, hi, s, zc);
       max2 = std::max(max2, mine.max2);
       rm = std::max(rm, mine.rmax);
@@ -259,11 +251,8 @@ void VerletList::refresh_near(const Box& box, const std::vector<Vec3>& x, const 
 #pragma omp parallel num_threads(threads())
 #endif
     {
-      std::size_t nt = 1, t = 0;
-#ifdef _OPENMP
-      nt = static_cast<std::size_t>(omp_get_num_threads());
-      t = static_cast<std::size_t>(omp_get_thread_num());
-#endif
+      const TeamPlace me = team_place();
+      const std::size_t nt = me.size, t = me.index;
       const std::size_t k0 = pairs_.size() * t / nt, k1 = pairs_.size() * (t + 1) / nt;
       count[t] = filter(k0, k1, touch[t]);
       if (had && history) {

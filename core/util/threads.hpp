@@ -7,6 +7,10 @@
 #pragma once
 #include <cstddef>
 
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
 namespace demcheck {
 
 // The number of threads the loops use: 1 by default (sweeps run members as processes and would
@@ -30,6 +34,20 @@ inline bool split_loop(std::size_t n) { return threads() > 1 && n >= parallel_mi
 }  // namespace demcheck
 
 namespace demcheck {
+
+// The calling thread's place in its team: index in [0, size). In a parallel region the team may
+// be smaller than asked (OMP_THREAD_LIMIT, OMP_DYNAMIC, a region inside an active one), so code
+// that splits work by hand divides it by `size`, not by threads(). Outside OpenMP: {0, 1}.
+struct TeamPlace {
+  std::size_t index, size;
+};
+inline TeamPlace team_place() {
+#ifdef _OPENMP
+  return {static_cast<std::size_t>(omp_get_thread_num()), static_cast<std::size_t>(omp_get_num_threads())};
+#else
+  return {0, 1};
+#endif
+}
 
 // body(i) for i in [0, n): split over the threads when split_loop(n), else a plain loop the
 // compiler sees whole (an OpenMP region whose `if` is false still calls the outlined body through
