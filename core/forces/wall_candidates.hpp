@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // Which particles can touch a wall until the neighbour list's next rebuild: the wall pass
-// (core/forces/contacts.cpp) evaluates those alone, not every particle every step.
+// (core/forces/wall_pass.hpp) evaluates those alone, not every particle every step.
 //
 // The list is rebuilt before any particle has moved more than half its skin since the build
 // (VerletList::needs_rebuild: 2 u_max + ... <= skin in the lab frame). A particle at distance

@@ -56,8 +56,8 @@ inline TeamPlace team_place() {
 template <class Body>
 inline void parallel_for(std::size_t n, const Body& body) {
   // A local copy the compiler can keep in registers: Eigen's packet stores may alias anything,
-  // so the fields of a body seen through a reference would be reloaded after every store (each
-  // thread takes its own copy: through the shared one, two threads ran a pass no faster than one).
+  // so the fields of a body seen through a reference would be reloaded after every store. Each
+  // thread of a split loop takes its own copy too, as the plain loop does.
 #ifdef _OPENMP
   if (split_loop(n)) {
 #pragma omp parallel
