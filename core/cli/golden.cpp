@@ -48,6 +48,8 @@ CLI::App* add_golden_command(CLI::App& app, GoldenCommand& c) {
   c.check->add_option("regimes", c.regimes, "regimes (default: all)");
   c.check->add_option("--size", c.size, "ci or paper")->capture_default_str()->check(CLI::IsMember({"ci", "paper"}));
   c.check->add_option("--json", c.json, "also write the comparison as JSON");
+  c.check->add_option("--seed", c.seed,
+                      "run this seed instead of the size's first: another sample, which the tolerances are made for");
   c.regen = g->add_subcommand("regen", "rerun every seed of a size and rewrite reference.json");
   c.regen->add_option("regimes", c.regimes, "regimes")->required();
   c.regen->add_option("--size", c.size, "ci or paper")->capture_default_str()->check(CLI::IsMember({"ci", "paper"}));
@@ -75,7 +77,7 @@ int cmd_golden(GoldenCommand& c) {
   bool all = true;
   nlohmann::json out = nlohmann::json::array();
   for (const std::string& r : regimes) {
-    const GoldenCheck k = check_golden(load_golden(root + "/" + r), c.size, c.work, say);
+    const GoldenCheck k = check_golden(load_golden(root + "/" + r), c.size, c.work, say, c.seed);
     fmt::print("{:<12} {:>14} {:>14} {:>11} {:>11} {:>7}\n", "metric", "reference", "measured", "difference",
                "tolerance", "verdict");
     nlohmann::json rows = nlohmann::json::array();

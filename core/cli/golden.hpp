@@ -2,6 +2,8 @@
 #pragma once
 #include <CLI/CLI.hpp>
 
+#include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -11,6 +13,7 @@ struct GoldenCommand {
   CLI::App *list = nullptr, *check = nullptr, *regen = nullptr;
   std::vector<std::string> regimes;
   std::string size = "ci", root, work = "out/golden", json;
+  std::optional<std::uint64_t> seed;  // check: another sample than the size's first seed
 };
 
 // `demcheck golden list | check [REGIME...] | regen REGIME`.

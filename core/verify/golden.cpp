@@ -9,7 +9,6 @@
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
-#include <yaml-cpp/yaml.h>
 
 #include "core/analysis/analysis_yaml.hpp"
 #include "core/integrate/run.hpp"
@@ -17,25 +16,10 @@
 #include "core/util/atomic_file.hpp"
 #include "core/util/provenance.hpp"
 #include "core/util/yaml_reader.hpp"
+#include "core/verify/golden_tolerances.hpp"
 
 namespace demcheck {
 namespace {
-
-// A tolerance never below these (absolute) floors, whatever the seed spread: the resolution at
-// which the numbers mean something for a CI-size run [CHOICE, documented in golden/README.md].
-double floor_of(const std::string& metric) {
-  if (metric == "c_mu") return 0.01;
-  if (metric == "phi_mean") return 0.003;
-  if (metric == "mu_mean") return 0.005;
-  if (metric == "angle_of_repose") return 0.5;      // degrees: the surface fit's resolution at CI size
-  if (metric == "flowing_layer_depth") return 0.25;  // d: half the profile's sampling step
-  // cells: a layer whose Pe, M or lambda sits at its threshold goes either way in another sample,
-  // which three seeds that agree (spread 0) do not show
-  if (metric == "n_closed" || metric == "n_valid") return 2.0;
-  return 0.0;
-}
-constexpr double kSigmas = 4.0;     // tolerance = 4 sigma of the seed-to-seed spread
-constexpr double kRelFloor = 0.01;  // and never below 1 % of the reference
 
 std::string now_iso() {
   const std::time_t t = std::time(nullptr);
@@ -168,12 +152,12 @@ void regen_golden(const GoldenRegime& g, const std::string& size, const std::str
   r = nlohmann::json::object();
   r["scene"] = gs.scene;
   r["seeds"] = gs.seeds;
-  std::map<std::string, std::pair<double, double>> stats;
+  std::map<std::string, SeedSpread> stats;
   for (const auto& [k, v] : values) {
     double mean = 0, var = 0;
     for (double x : v) mean += x / double(v.size());
     for (double x : v) var += (x - mean) * (x - mean) / double(std::max<std::size_t>(1, v.size() - 1));
-    stats[k] = {mean, std::sqrt(var)};
+    stats[k] = {mean, std::sqrt(var), v.size()};
     r["metrics"][k] = {{"mean", mean}, {"std", std::sqrt(var)}, {"values", v}};
   }
   const auto prov = provenance();
@@ -184,40 +168,22 @@ void regen_golden(const GoldenRegime& g, const std::string& size, const std::str
   write_file_atomically(ref_path, ref.dump(2) + "\n");
   if (log) log("wrote " + ref_path);
 
-  const std::string tol_path = g.dir + "/tolerances.yaml";
-  if (std::filesystem::exists(tol_path)) return;  // hand-edited reasons are kept
-  YAML::Emitter e;
-  e << YAML::Comment(fmt::format("Tolerances of {} ({} size), written by `demcheck golden regen` on {}; edit the "
-                                 "reasons freely, regen keeps this file.",
-                                 g.name, size, now_iso()));
-  e << YAML::BeginMap;
-  for (const auto& [k, st] : stats) {
-    const double abs = std::max(kSigmas * st.second, floor_of(k));
-    e << YAML::Key << k << YAML::Value << YAML::BeginMap << YAML::Key << "abs" << YAML::Value << abs << YAML::Key
-      << "rel" << YAML::Value << kRelFloor << YAML::Key << "reason" << YAML::Value
-      << fmt::format("{} sigma of the spread over seeds {} (sigma = {:.3g}), at least {} absolute and {} of the "
-                     "reference: another seed, compiler or machine is another sample of the same statistics",
-                     kSigmas, fmt::join(gs.seeds, ", "), st.second, floor_of(k), kRelFloor)
-      << YAML::EndMap;
-  }
-  e << YAML::EndMap;
-  write_file_atomically(tol_path, std::string(e.c_str()) + "\n");
-  if (log) log("wrote " + tol_path);
+  write_tolerances(g, size, stats, log);
 }
 
 GoldenCheck compare_golden(const GoldenRegime& g, const std::string& size, const std::map<std::string, double>& m) {
   const nlohmann::json ref = read_json(g.dir + "/reference.json");
   if (!ref.contains(size)) throw IoError(g.dir + "/reference.json: no '" + size + "' reference (regen it)");
-  const YamlDoc doc = YamlDoc::from_file(g.dir + "/tolerances.yaml");
-  const MapReader tol = doc.root();
+  bool fell_back = false;
+  const std::map<std::string, GoldenTolerance> tols = read_tolerances(g, size, &fell_back);
   GoldenCheck c;
   c.regime = g.name;
   c.size = size;
   for (const auto& [k, entry] : ref[size]["metrics"].items()) {
-    if (!tol.has(k)) throw tol.error_here("no tolerance for metric '" + k + "'");
-    const MapReader t = tol.map(k);
-    GoldenTolerance gt{t.nonnegative_or<double>("abs", 0.0), t.nonnegative_or<double>("rel", 0.0),
-                       t.optional<std::string>("reason", "")};
+    const auto t = tols.find(k);
+    if (t == tols.end())
+      throw IoError(g.dir + "/tolerances.yaml: no tolerance for metric '" + k + "' (size " + (fell_back ? "ci" : size) + ")");
+    const GoldenTolerance& gt = t->second;
     GoldenRow row;
     row.metric = k;
     row.reference = entry["mean"].is_number() ? entry["mean"].get<double>() : std::nan("");
@@ -226,17 +192,18 @@ GoldenCheck compare_golden(const GoldenRegime& g, const std::string& size, const
     // Both undefined (e.g. no closed cell at all) agrees; one undefined does not.
     row.pass = (std::isnan(row.reference) && std::isnan(row.measured)) ||
                std::fabs(row.measured - row.reference) <= row.tolerance;
-    row.reason = gt.reason;
+    row.reason = fell_back ? "the ci size's tolerance (this size has no spread of its own): " + gt.reason : gt.reason;
     c.rows.push_back(row);
   }
-  tol.finish();
   return c;
 }
 
 GoldenCheck check_golden(const GoldenRegime& g, const std::string& size, const std::string& work_dir,
-                         const std::function<void(const std::string&)>& log) {
+                         const std::function<void(const std::string&)>& log, std::optional<std::uint64_t> seed) {
   double seconds = 0;
-  const std::map<std::string, double> m = run_golden(g, size, g.sizes.at(size).seeds.front(), work_dir, log, &seconds);
+  const auto it = g.sizes.find(size);
+  if (it == g.sizes.end()) throw std::invalid_argument(g.name + ": no size '" + size + "' in golden.yaml");
+  const std::map<std::string, double> m = run_golden(g, size, seed.value_or(it->second.seeds.front()), work_dir, log, &seconds);
   GoldenCheck c = compare_golden(g, size, m);
   c.run_seconds = seconds;
   return c;

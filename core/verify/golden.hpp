@@ -5,14 +5,16 @@
 //   golden.yaml      regime, description, sizes {ci, paper}: {scene, seeds}, analysis options
 //   reference.json   per size: per metric the mean, standard deviation and values over the seeds,
 //                    and who produced them (command, git revision, date, wall time)
-//   tolerances.yaml  per metric: abs (and/or rel) and the reason
+//   tolerances.yaml  per size and metric: abs (and/or rel) and the reason
 //
-// `regen` runs every seed of a size and writes reference.json (and tolerances.yaml when it does
-// not exist yet: k times the seed-to-seed standard deviation, never below a floor). `check` runs
-// the scene's own seed once and compares each metric with the reference mean.
+// `regen` runs every seed of a size and writes reference.json and the size's tolerances (the
+// prediction interval of one new sample from the seeds' spread, never below a floor:
+// core/verify/golden_tolerances.hpp). `check` runs the size's first seed (or another) once and
+// compares each metric with the reference mean.
 #pragma once
 #include <functional>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -61,13 +63,14 @@ std::map<std::string, double> golden_metrics(const AnalyzeResult& r);
 std::map<std::string, double> run_golden(const GoldenRegime& g, const std::string& size, std::uint64_t seed,
                                          const std::string& work_dir, const std::function<void(const std::string&)>& log,
                                          double* seconds = nullptr);
-// Every seed of the size; rewrites reference.json, writes tolerances.yaml if missing.
+// Every seed of the size; rewrites reference.json and the size's section of tolerances.yaml.
 void regen_golden(const GoldenRegime& g, const std::string& size, const std::string& work_dir,
                   const std::function<void(const std::string&)>& log);
 // Metrics (of any run, from any code) against reference.json within tolerances.yaml.
 GoldenCheck compare_golden(const GoldenRegime& g, const std::string& size, const std::map<std::string, double>& m);
-// The size's first seed against reference.json within tolerances.yaml.
+// The size's first seed (or `seed`: another sample) against reference.json within tolerances.yaml.
 GoldenCheck check_golden(const GoldenRegime& g, const std::string& size, const std::string& work_dir,
-                         const std::function<void(const std::string&)>& log);
+                         const std::function<void(const std::string&)>& log,
+                         std::optional<std::uint64_t> seed = std::nullopt);
 
 }  // namespace demcheck

@@ -1,0 +1,131 @@
+// SPDX-License-Identifier: MIT
+#include "core/verify/golden_tolerances.hpp"
+
+#include <cmath>
+#include <ctime>
+#include <filesystem>
+
+#include <fmt/format.h>
+#include <yaml-cpp/yaml.h>
+
+#include "core/io/io_error.hpp"
+#include "core/util/atomic_file.hpp"
+#include "core/util/yaml_reader.hpp"
+#include "core/verify/prediction.hpp"
+
+namespace demcheck {
+namespace {
+
+// A tolerance never below these (absolute) floors, whatever the seed spread: the resolution at
+// which the numbers mean something for a CI-size run [CHOICE, documented in golden/README.md].
+double floor_of(const std::string& metric) {
+  if (metric == "c_mu") return 0.01;
+  if (metric == "phi_mean") return 0.003;
+  if (metric == "mu_mean") return 0.005;
+  if (metric == "angle_of_repose") return 0.5;      // degrees: the surface fit's resolution at CI size
+  if (metric == "flowing_layer_depth") return 0.25;  // d: half the profile's sampling step
+  // cells: a layer whose Pe, M or lambda sits at its threshold goes either way in another sample,
+  // which seeds that agree (spread 0) do not show
+  if (metric == "n_closed" || metric == "n_valid") return 2.0;
+  return 0.0;
+}
+// The chance that another sample (another seed, compiler, machine, or a core change that sums in
+// another order) falls outside one metric's tolerance, were the metric normal. With about 140
+// metrics over the eleven regimes, the whole CI check then fails another sample about once in 70.
+constexpr double kFalseAlarm = 1e-4;
+constexpr double kRelFloor = 0.01;  // and never below 1 % of the reference
+
+std::string now_iso() {
+  const std::time_t t = std::time(nullptr);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
+  return buf;
+}
+
+std::string seed_list(const std::vector<std::uint64_t>& seeds) {
+  bool consecutive = seeds.size() > 2;
+  for (std::size_t i = 1; i < seeds.size(); ++i) consecutive = consecutive && seeds[i] == seeds[i - 1] + 1;
+  return consecutive ? fmt::format("{}-{}", seeds.front(), seeds.back()) : fmt::format("{}", fmt::join(seeds, ", "));
+}
+
+}  // namespace
+
+GoldenTolerance tolerance_from_spread(const std::string& metric, const SeedSpread& s,
+                                      const std::vector<std::uint64_t>& seeds) {
+  const double t = student_t_quantile(1.0 - 0.5 * kFalseAlarm, int(s.n) - 1);
+  const double half = prediction_half_width(int(s.n), s.std, kFalseAlarm);
+  GoldenTolerance tol;
+  tol.abs = std::max(half, floor_of(metric));
+  tol.rel = kRelFloor;
+  tol.reason = fmt::format(
+      "prediction interval of one new sample from the {} seeds {}: t = {:.3g} (Student, {} degrees of freedom, "
+      "two-sided {:g}) x sigma {:.3g} x sqrt(1 + 1/{}) = {:.3g}; at least {} absolute and {} of the reference. "
+      "Another seed, compiler, machine or summation order is another sample of the same statistics",
+      s.n, seed_list(seeds), t, s.n - 1, kFalseAlarm, s.std, s.n, half, floor_of(metric), kRelFloor);
+  return tol;
+}
+
+void write_tolerances(const GoldenRegime& g, const std::string& size, const std::map<std::string, SeedSpread>& stats,
+                      const std::function<void(const std::string&)>& log) {
+  const std::vector<std::uint64_t>& seeds = g.sizes.at(size).seeds;
+  const std::string path = g.dir + "/tolerances.yaml";
+  if (seeds.size() < 2) {
+    if (log) log(fmt::format("{}: one seed gives no spread; the {} tolerances stay as they are", path, size));
+    return;
+  }
+  YAML::Node old = std::filesystem::exists(path) ? YAML::LoadFile(path) : YAML::Node(YAML::NodeType::Map);
+  const YAML::Node old_section = old[size];
+  YAML::Emitter e;
+  e << YAML::Comment(fmt::format("Tolerances of {}, per size; the {} section was written by `demcheck golden regen` "
+                                 "on {}. An entry with by_hand: true is kept by regen; write its reason.",
+                                 g.name, size, now_iso()));
+  e << YAML::BeginMap;
+  for (const char* sz : {"ci", "paper"}) {
+    if (sz != size) {
+      if (old[sz]) e << YAML::Key << sz << YAML::Value << old[sz];
+      continue;
+    }
+    e << YAML::Key << sz << YAML::Value << YAML::BeginMap;
+    for (const auto& [metric, spread] : stats) {
+      const YAML::Node kept = old_section ? old_section[metric] : YAML::Node();
+      e << YAML::Key << metric << YAML::Value;
+      if (kept && kept["by_hand"] && kept["by_hand"].as<bool>()) {
+        e << kept;
+        continue;
+      }
+      const GoldenTolerance t = tolerance_from_spread(metric, spread, seeds);
+      e << YAML::BeginMap << YAML::Key << "abs" << YAML::Value << t.abs << YAML::Key << "rel" << YAML::Value << t.rel
+        << YAML::Key << "reason" << YAML::Value << t.reason << YAML::EndMap;
+    }
+    e << YAML::EndMap;
+  }
+  e << YAML::EndMap;
+  write_file_atomically(path, std::string(e.c_str()) + "\n");
+  if (log) log("wrote " + path + " (" + size + ")");
+}
+
+std::map<std::string, GoldenTolerance> read_tolerances(const GoldenRegime& g, const std::string& size,
+                                                       bool* fell_back) {
+  const YamlDoc doc = YamlDoc::from_file(g.dir + "/tolerances.yaml");
+  const MapReader root = doc.root();
+  for (const std::string& k : root.keys())
+    if (k != "ci" && k != "paper")
+      throw root.error(k, "expected the sections 'ci' and 'paper' (a file without sections predates 2026-12-22: "
+                          "rerun `demcheck golden regen`)");
+  const bool own = root.has_map(size);
+  if (!own && !root.has_map("ci")) throw root.error_here("no '" + size + "' nor 'ci' section");
+  if (fell_back) *fell_back = !own;
+  const MapReader section = root.map(own ? size : "ci");
+  std::map<std::string, GoldenTolerance> out;
+  for (const std::string& metric : section.keys()) {
+    const MapReader t = section.map(metric);
+    GoldenTolerance gt{t.nonnegative_or<double>("abs", 0.0), t.nonnegative_or<double>("rel", 0.0),
+                       t.optional<std::string>("reason", "")};
+    (void)t.optional<bool>("by_hand", false);
+    out[metric] = gt;
+  }
+  section.finish();
+  return out;
+}
+
+}  // namespace demcheck

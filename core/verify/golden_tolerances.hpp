@@ -1,0 +1,43 @@
+// SPDX-License-Identifier: MIT
+// The golden tolerances (golden/<regime>/tolerances.yaml): the rule that turns the seed-to-seed
+// spread of a metric into its tolerance, and the file, one section per size:
+//
+//   ci:
+//     c_mu: {abs: 0.035, rel: 0.01, reason: "..."}
+//     angle_of_repose: {abs: 2.0, rel: 0, reason: "...", by_hand: true}   # regen keeps it as it is
+//   paper: ...                                                            # optional
+//
+// A size without a section is checked with the ci section's tolerances.
+#pragma once
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "core/verify/golden.hpp"
+
+namespace demcheck {
+
+struct SeedSpread {
+  double mean = 0, std = 0;  // std with n - 1 in its denominator
+  std::size_t n = 0;
+};
+
+// The tolerance the rule gives a metric: the half-width of the prediction interval of one new
+// sample (core/verify/prediction.hpp) at a false-alarm probability of 1e-4, never below the
+// metric's absolute floor nor 1 % of the reference. n >= 2.
+GoldenTolerance tolerance_from_spread(const std::string& metric, const SeedSpread& s,
+                                      const std::vector<std::uint64_t>& seeds);
+
+// Rewrites the size's section from the spread (entries marked by_hand are kept, other sections
+// too). With one seed there is no spread: the section is left as it is.
+void write_tolerances(const GoldenRegime& g, const std::string& size, const std::map<std::string, SeedSpread>& stats,
+                      const std::function<void(const std::string&)>& log);
+
+// Every metric's tolerance for the size (its section, else the ci section's). InputError with
+// file:line:col on bad content; `fell_back` tells whether the ci section stood in.
+std::map<std::string, GoldenTolerance> read_tolerances(const GoldenRegime& g, const std::string& size,
+                                                       bool* fell_back = nullptr);
+
+}  // namespace demcheck
