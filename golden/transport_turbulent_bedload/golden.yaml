@@ -7,7 +7,7 @@ description: >-
   transport layer and the steady-state momentum balance (-P_xz + tau_f = tau, P_zz = the
   overburden) with the flux.
 sizes:
-  ci: {scene: scene_ci.yaml, seeds: [11, 12, 13]}
+  ci: {scene: scene_ci.yaml, seeds: [11, 12, 13, 14, 15, 16, 17, 18, 19, 20]}
   paper: {scene: scene_paper.yaml, seeds: [11]}
 # From t = 100: the flux reaches its level (0.7-0.9, fluctuating) by t = 40.
 analysis: {from: 100, axes: z, width: 0.5, blocks: 10, resamples: 200}

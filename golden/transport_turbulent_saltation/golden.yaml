@@ -7,7 +7,7 @@ description: >-
   r), e = 0.9, mu_c = 0.5. The reference holds the rheology of the bed surface and the transport
   layer (where mu falls below 0.1 at small Pe), the momentum balance and the flux.
 sizes:
-  ci: {scene: scene_ci.yaml, seeds: [11, 12, 13]}
+  ci: {scene: scene_ci.yaml, seeds: [11, 12, 13, 14, 15, 16, 17, 18, 19, 20]}
   paper: {scene: scene_paper.yaml, seeds: [11]}
 # From t = 200: the flux settles by t ~ 180 after the start-up overshoot.
 analysis: {from: 200, axes: z, width: 0.5, blocks: 10, resamples: 200}

@@ -7,7 +7,7 @@ description: >-
   length) at the Shields stress; k = 5000 m g/d, e = 0.9, mu_c = 0.5. The reference holds the
   rheology of the bed surface and the transport layer, the momentum balance and the flux.
 sizes:
-  ci: {scene: scene_ci.yaml, seeds: [11, 12, 13]}
+  ci: {scene: scene_ci.yaml, seeds: [11, 12, 13, 14, 15, 16, 17, 18, 19, 20]}
   paper: {scene: scene_paper.yaml, seeds: [11]}
 # From t = 100: the flux settles by t ~ 50.
 analysis: {from: 100, axes: z, width: 0.5, blocks: 10, resamples: 200}
