@@ -85,11 +85,16 @@ TEST(Transport, ABedAtRestCarriesItsBuoyantWeightLayerByLayer) {
   ASSERT_TRUE(r.transport.present);
   EXPECT_TRUE(r.transport.flowing);
   EXPECT_GT(r.transport.layers_checked, 10u);
-  // At rest the coarse-grained balance is exact but for the kernel's truncation at 3 widths and the
-  // overburden's binning on the fluid's 0.1 d nodes (about h^2 / (24 sigma^2) = 2e-3): measured
-  // 9.7e-3 at worst (near the surface, where the load is 5 % of the bed's), bounded here by 2e-2.
-  EXPECT_LT(r.transport.weight_balance_error, 0.02);
-  EXPECT_LT(r.transport.vertical_balance_error, 0.02);  // no drag at rest
+  // At rest the coarse-grained balance is exact but for the kernel's truncation at 3 widths, the
+  // overburden's binning on the fluid's 0.1 d nodes (about h^2 / (24 sigma^2) = 2e-3) and how the
+  // surface grains came to rest (the top layers, where the load is 5 % of the bed's): the largest
+  // deviation is a property of the configuration, as on the slope below. Over the 16 beds of seeds
+  // 5-24 that keep their grains (11, 12, 18 and 21 lose one through the base) it was 0.0020-0.0218,
+  // mean 0.0088, standard deviation 0.0053; seed 5 gives 0.0105. Bounded at 0.03, the one-sided
+  // prediction bound of another bed at 1e-3 (mean + t_15(0.999) = 3.73 sigma sqrt(1 + 1/16) = 0.029):
+  // a change that sums the forces in another order gives another bed (one gave 0.025, 2026-12-22).
+  EXPECT_LT(r.transport.weight_balance_error, 0.03);
+  EXPECT_LT(r.transport.vertical_balance_error, 0.03);  // no drag at rest: the same balance
   EXPECT_NEAR(r.transport.flux, 0.0, 1e-2);
   // the test can fail: without buoyancy the grains would have to carry a weight 1/(1 - 1/s) = 1.6x larger
   AnalyzeOptions dry = o;
