@@ -1,50 +1,54 @@
-# Tolerances of gravity_flow_air (ci size), written by `demcheck golden regen` on 2026-12-21T11:55:07Z; moved under ci: on 2026-12-22 (values unchanged).
+# Tolerances of gravity_flow_air, per size; the ci section was written by `demcheck golden regen` on 2026-12-22T06:53:19Z. An entry with by_hand: true is kept by regen; write its reason.
 ci:
   c_mu:
-    abs: 0.021098988352746526
+    abs: 0.063390357173106274
     rel: 0.01
-    reason: "4 sigma of the spread over seeds 11, 12, 13 (sigma = 0.00527), at least 0.01 absolute and 0.01 of the reference: another seed, compiler or machine is another sample of the same statistics"
+    reason: "prediction interval of one new sample from the 10 seeds 11-20: t = 6.59 (Student, 9 degrees of freedom, two-sided 0.0001) x sigma 0.00917 x sqrt(1 + 1/10) = 0.0634; at least 0.01 absolute and 0.01 of the reference. Another seed, compiler, machine or summation order is another sample of the same statistics"
   flux:
-    abs: 2.2171951658829281
+    abs: 4.1512031028312748
     rel: 0.01
-    reason: "4 sigma of the spread over seeds 11, 12, 13 (sigma = 0.554), at least 0 absolute and 0.01 of the reference: another seed, compiler or machine is another sample of the same statistics"
+    reason: "prediction interval of one new sample from the 10 seeds 11-20: t = 6.59 (Student, 9 degrees of freedom, two-sided 0.0001) x sigma 0.6 x sqrt(1 + 1/10) = 4.15; at least 0 absolute and 0.01 of the reference. Another seed, compiler, machine or summation order is another sample of the same statistics"
   i_mean:
-    abs: 0.036755402854854839
+    abs: 0.08101477693169977
     rel: 0.01
-    reason: "4 sigma of the spread over seeds 11, 12, 13 (sigma = 0.00919), at least 0 absolute and 0.01 of the reference: another seed, compiler or machine is another sample of the same statistics"
+    reason: "prediction interval of one new sample from the 10 seeds 11-20: t = 6.59 (Student, 9 degrees of freedom, two-sided 0.0001) x sigma 0.0117 x sqrt(1 + 1/10) = 0.081; at least 0 absolute and 0.01 of the reference. Another seed, compiler, machine or summation order is another sample of the same statistics"
   mu_mean:
-    abs: 0.039427795477509256
+    abs: 0.064420912271768146
     rel: 0.01
-    reason: "4 sigma of the spread over seeds 11, 12, 13 (sigma = 0.00986), at least 0.005 absolute and 0.01 of the reference: another seed, compiler or machine is another sample of the same statistics"
+    reason: "prediction interval of one new sample from the 10 seeds 11-20: t = 6.59 (Student, 9 degrees of freedom, two-sided 0.0001) x sigma 0.00932 x sqrt(1 + 1/10) = 0.0644; at least 0.005 absolute and 0.01 of the reference. Another seed, compiler, machine or summation order is another sample of the same statistics"
+  mu_min:
+    abs: 0.41700485641908425
+    rel: 0.01
+    reason: "prediction interval of one new sample from the 10 seeds 11-20: t = 6.59 (Student, 9 degrees of freedom, two-sided 0.0001) x sigma 0.0603 x sqrt(1 + 1/10) = 0.417; at least 0 absolute and 0.01 of the reference. Another seed, compiler, machine or summation order is another sample of the same statistics"
   n_closed:
-    abs: 2.3094010767585034
+    abs: 13.121262670587747
     rel: 0.01
-    reason: "4 sigma of the spread over seeds 11, 12, 13 (sigma = 0.577), at least 0 absolute and 0.01 of the reference: another seed, compiler or machine is another sample of the same statistics"
+    reason: "prediction interval of one new sample from the 10 seeds 11-20: t = 6.59 (Student, 9 degrees of freedom, two-sided 0.0001) x sigma 1.9 x sqrt(1 + 1/10) = 13.1; at least 2 absolute and 0.01 of the reference. Another seed, compiler, machine or summation order is another sample of the same statistics"
   n_valid:
-    abs: 0
+    abs: 5.6933520844691117
     rel: 0.01
-    reason: "4 sigma of the spread over seeds 11, 12, 13 (sigma = 0), at least 0 absolute and 0.01 of the reference: another seed, compiler or machine is another sample of the same statistics"
+    reason: "prediction interval of one new sample from the 10 seeds 11-20: t = 6.59 (Student, 9 degrees of freedom, two-sided 0.0001) x sigma 0.823 x sqrt(1 + 1/10) = 5.69; at least 2 absolute and 0.01 of the reference. Another seed, compiler, machine or summation order is another sample of the same statistics"
   pe_mean:
-    abs: 0.046895604436254533
+    abs: 0.11785101270069266
     rel: 0.01
-    reason: "4 sigma of the spread over seeds 11, 12, 13 (sigma = 0.0117), at least 0 absolute and 0.01 of the reference: another seed, compiler or machine is another sample of the same statistics"
+    reason: "prediction interval of one new sample from the 10 seeds 11-20: t = 6.59 (Student, 9 degrees of freedom, two-sided 0.0001) x sigma 0.017 x sqrt(1 + 1/10) = 0.118; at least 0 absolute and 0.01 of the reference. Another seed, compiler, machine or summation order is another sample of the same statistics"
   phi_mean:
-    abs: 0.0093013137861670189
+    abs: 0.01434586564098478
     rel: 0.01
-    reason: "4 sigma of the spread over seeds 11, 12, 13 (sigma = 0.00233), at least 0.003 absolute and 0.01 of the reference: another seed, compiler or machine is another sample of the same statistics"
+    reason: "prediction interval of one new sample from the 10 seeds 11-20: t = 6.59 (Student, 9 degrees of freedom, two-sided 0.0001) x sigma 0.00207 x sqrt(1 + 1/10) = 0.0143; at least 0.003 absolute and 0.01 of the reference. Another seed, compiler, machine or summation order is another sample of the same statistics"
   pzz_mean:
-    abs: 0.18126163127765035
+    abs: 0.24877224292144123
     rel: 0.01
-    reason: "4 sigma of the spread over seeds 11, 12, 13 (sigma = 0.0453), at least 0 absolute and 0.01 of the reference: another seed, compiler or machine is another sample of the same statistics"
+    reason: "prediction interval of one new sample from the 10 seeds 11-20: t = 6.59 (Student, 9 degrees of freedom, two-sided 0.0001) x sigma 0.036 x sqrt(1 + 1/10) = 0.249; at least 0 absolute and 0.01 of the reference. Another seed, compiler, machine or summation order is another sample of the same statistics"
   shear_balance_error:
-    abs: 0.041995303906245597
+    abs: 0.089014250127877587
     rel: 0.01
-    reason: "4 sigma of the spread over seeds 11, 12, 13 (sigma = 0.0105), at least 0 absolute and 0.01 of the reference: another seed, compiler or machine is another sample of the same statistics"
+    reason: "prediction interval of one new sample from the 10 seeds 11-20: t = 6.59 (Student, 9 degrees of freedom, two-sided 0.0001) x sigma 0.0129 x sqrt(1 + 1/10) = 0.089; at least 0 absolute and 0.01 of the reference. Another seed, compiler, machine or summation order is another sample of the same statistics"
   vertical_balance_error:
-    abs: 0.087430948553018792
+    abs: 0.12633072257376141
     rel: 0.01
-    reason: "4 sigma of the spread over seeds 11, 12, 13 (sigma = 0.0219), at least 0 absolute and 0.01 of the reference: another seed, compiler or machine is another sample of the same statistics"
+    reason: "prediction interval of one new sample from the 10 seeds 11-20: t = 6.59 (Student, 9 degrees of freedom, two-sided 0.0001) x sigma 0.0183 x sqrt(1 + 1/10) = 0.126; at least 0 absolute and 0.01 of the reference. Another seed, compiler, machine or summation order is another sample of the same statistics"
   weight_balance_error:
-    abs: 0.086364180830450055
+    abs: 0.12546399523840085
     rel: 0.01
-    reason: "4 sigma of the spread over seeds 11, 12, 13 (sigma = 0.0216), at least 0 absolute and 0.01 of the reference: another seed, compiler or machine is another sample of the same statistics"
+    reason: "prediction interval of one new sample from the 10 seeds 11-20: t = 6.59 (Student, 9 degrees of freedom, two-sided 0.0001) x sigma 0.0181 x sqrt(1 + 1/10) = 0.125; at least 0 absolute and 0.01 of the reference. Another seed, compiler, machine or summation order is another sample of the same statistics"

@@ -51,7 +51,12 @@ TEST(Validate, LammpsExportPassesAndWrongUnitsFail) {
   export_lammps(frames, atoms, local);
   EXPECT_EQ(run(common + " " + atoms + " --contacts " + local + " --junit " + out + "/junit.xml", log), 1) << slurp(log);
   const std::string junit = slurp(out + "/junit.xml");
-  EXPECT_NE(junit.find("name=\"pzz_mean\"><failure"), std::string::npos) << junit;
+  // Forces a quarter of the regime's: the contact fit sees it directly (measured 0.25, tolerance 0.05).
+  // The golden pzz_mean cannot at this size: 60 grains' frames scatter P_zz by 12 % from seed to seed,
+  // so its prediction interval (1.04 about 1.23) holds the 0.3 a quarter of the forces give.
+  EXPECT_NE(junit.find("name=\"contact_stiffness_ratio\"><failure message=\"contact_stiffness_ratio: measured 0.24"),
+            std::string::npos)
+      << junit;
   EXPECT_EQ(junit.find("name=\"phi_mean\"><failure"), std::string::npos) << junit;  // the grains are the same
 
   EXPECT_EQ(run(common + " /nonexistent.lammpstrj", log), 2) << slurp(log);
