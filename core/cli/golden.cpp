@@ -49,7 +49,8 @@ CLI::App* add_golden_command(CLI::App& app, GoldenCommand& c) {
   c.check->add_option("--size", c.size, "ci or paper")->capture_default_str()->check(CLI::IsMember({"ci", "paper"}));
   c.check->add_option("--json", c.json, "also write the comparison as JSON");
   c.check->add_option("--seed", c.seed,
-                      "run this seed instead of the size's first: another sample, which the tolerances are made for");
+                      "start from this seed instead of the size's first (a size checking k seeds runs k from here): "
+                      "another sample, which the tolerances are made for");
   c.regen = g->add_subcommand("regen", "rerun every seed of a size and rewrite reference.json");
   c.regen->add_option("regimes", c.regimes, "regimes")->required();
   c.regen->add_option("--size", c.size, "ci or paper")->capture_default_str()->check(CLI::IsMember({"ci", "paper"}));
@@ -63,7 +64,7 @@ int cmd_golden(GoldenCommand& c) {
     for (const std::string& r : all_regimes(root)) {
       const GoldenRegime g = load_golden(root + "/" + r);
       std::string sizes;
-      for (const auto& [k, s] : g.sizes) sizes += fmt::format(" {}: {} ({} seeds)", k, s.scene, s.seeds.size());
+      for (const auto& [k, s] : g.sizes) sizes += fmt::format(" {}: {} ({} seeds, check runs {})", k, s.scene, s.seeds.size(), s.check);
       fmt::print("{}:{}\n  {}\n", r, sizes, g.description);
     }
     return 0;
@@ -87,9 +88,10 @@ int cmd_golden(GoldenCommand& c) {
       rows.push_back({{"metric", row.metric}, {"reference", row.reference}, {"measured", row.measured},
                       {"tolerance", row.tolerance}, {"pass", row.pass}, {"reason", row.reason}});
     }
-    fmt::print("{} ({}): {} in {:.1f} s of run time\n\n", k.regime, k.size, k.pass() ? "PASS" : "FAIL", k.run_seconds);
+    fmt::print("{} ({}): {} in {:.1f} s of run time, {} {}\n\n", k.regime, k.size, k.pass() ? "PASS" : "FAIL",
+               k.run_seconds, k.seeds.size() > 1 ? "the mean of seeds" : "seed", fmt::join(k.seeds, ", "));
     out.push_back({{"regime", k.regime}, {"size", k.size}, {"pass", k.pass()}, {"run_seconds", k.run_seconds},
-                   {"rows", rows}});
+                   {"seeds", k.seeds}, {"rows", rows}});
     all = all && k.pass();
   }
   if (!c.json.empty()) write_file_atomically(c.json, nlohmann::json{{"golden", out}, {"provenance", provenance()}}.dump(2) + "\n");

@@ -63,6 +63,9 @@ GoldenRegime load_golden(const std::string& dir) {
     gs.scene = s.required<std::string>("scene");
     for (std::int64_t seed : s.list<std::int64_t>("seeds")) gs.seeds.push_back(std::uint64_t(seed));
     if (gs.seeds.empty()) throw s.error("seeds", "expected at least one seed");
+    gs.check = std::size_t(s.optional<std::int64_t>("check", 1));
+    if (gs.check < 1 || gs.check > gs.seeds.size())
+      throw s.error("check", fmt::format("expected 1 to {} (the seeds to run and average in a check)", gs.seeds.size()));
     g.sizes[k] = gs;
   }
   if (!g.sizes.count("ci")) throw sizes.error_here("a 'ci' size is required");
@@ -171,11 +174,13 @@ void regen_golden(const GoldenRegime& g, const std::string& size, const std::str
   write_tolerances(g, size, stats, log);
 }
 
-GoldenCheck compare_golden(const GoldenRegime& g, const std::string& size, const std::map<std::string, double>& m) {
+GoldenCheck compare_golden(const GoldenRegime& g, const std::string& size, const std::map<std::string, double>& m,
+                           std::size_t samples) {
   const nlohmann::json ref = read_json(g.dir + "/reference.json");
   if (!ref.contains(size)) throw IoError(g.dir + "/reference.json: no '" + size + "' reference (regen it)");
   bool fell_back = false;
   const std::map<std::string, GoldenTolerance> tols = read_tolerances(g, size, &fell_back);
+  const std::size_t n = ref[size].contains("seeds") ? ref[size]["seeds"].size() : 1;
   GoldenCheck c;
   c.regime = g.name;
   c.size = size;
@@ -183,7 +188,7 @@ GoldenCheck compare_golden(const GoldenRegime& g, const std::string& size, const
     const auto t = tols.find(k);
     if (t == tols.end())
       throw IoError(g.dir + "/tolerances.yaml: no tolerance for metric '" + k + "' (size " + (fell_back ? "ci" : size) + ")");
-    const GoldenTolerance& gt = t->second;
+    const GoldenTolerance gt = for_mean_of(k, t->second, n, samples);
     GoldenRow row;
     row.metric = k;
     row.reference = entry["mean"].is_number() ? entry["mean"].get<double>() : std::nan("");
@@ -200,11 +205,21 @@ GoldenCheck compare_golden(const GoldenRegime& g, const std::string& size, const
 
 GoldenCheck check_golden(const GoldenRegime& g, const std::string& size, const std::string& work_dir,
                          const std::function<void(const std::string&)>& log, std::optional<std::uint64_t> seed) {
-  double seconds = 0;
   const auto it = g.sizes.find(size);
   if (it == g.sizes.end()) throw std::invalid_argument(g.name + ": no size '" + size + "' in golden.yaml");
-  const std::map<std::string, double> m = run_golden(g, size, seed.value_or(it->second.seeds.front()), work_dir, log, &seconds);
-  GoldenCheck c = compare_golden(g, size, m);
+  const GoldenSize& gs = it->second;
+  std::vector<std::uint64_t> seeds(gs.seeds.begin(), gs.seeds.begin() + std::ptrdiff_t(gs.check));
+  if (seed)
+    for (std::size_t i = 0; i < seeds.size(); ++i) seeds[i] = *seed + i;
+  std::map<std::string, double> mean;
+  double seconds = 0;
+  for (std::uint64_t s : seeds) {
+    double one = 0;
+    for (const auto& [k, v] : run_golden(g, size, s, work_dir, log, &one)) mean[k] += v / double(seeds.size());
+    seconds += one;
+  }
+  GoldenCheck c = compare_golden(g, size, mean, seeds.size());
+  c.seeds = seeds;
   c.run_seconds = seconds;
   return c;
 }

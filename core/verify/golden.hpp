@@ -25,6 +25,9 @@ namespace demcheck {
 struct GoldenSize {
   std::string scene;              // path relative to the regime folder
   std::vector<std::uint64_t> seeds;
+  // How many seeds `check` runs (the first ones) and averages (golden.yaml `check`, default 1): the
+  // tolerance of a mean of k falls as sqrt(1/k + 1/n), so a cheap regime checks more than one.
+  std::size_t check = 1;
 };
 
 struct GoldenRegime {
@@ -39,6 +42,7 @@ struct GoldenRegime {
 struct GoldenTolerance {
   double abs = 0.0, rel = 0.0;    // pass when |measured - reference| <= max(abs, rel |reference|)
   std::string reason;
+  bool by_hand = false;           // set by hand: regen keeps it, and it is the same for a mean of seeds
 };
 
 struct GoldenRow {
@@ -51,6 +55,7 @@ struct GoldenRow {
 struct GoldenCheck {
   std::string regime, size;
   std::vector<GoldenRow> rows;
+  std::vector<std::uint64_t> seeds;  // the seeds run; the metrics are their mean
   double run_seconds = 0;
   bool pass() const;
 };
@@ -66,9 +71,12 @@ std::map<std::string, double> run_golden(const GoldenRegime& g, const std::strin
 // Every seed of the size; rewrites reference.json and the size's section of tolerances.yaml.
 void regen_golden(const GoldenRegime& g, const std::string& size, const std::string& work_dir,
                   const std::function<void(const std::string&)>& log);
-// Metrics (of any run, from any code) against reference.json within tolerances.yaml.
-GoldenCheck compare_golden(const GoldenRegime& g, const std::string& size, const std::map<std::string, double>& m);
-// The size's first seed (or `seed`: another sample) against reference.json within tolerances.yaml.
+// Metrics (of any run, from any code; or the mean of `samples` runs) against reference.json within
+// tolerances.yaml.
+GoldenCheck compare_golden(const GoldenRegime& g, const std::string& size, const std::map<std::string, double>& m,
+                           std::size_t samples = 1);
+// The mean of the size's first `check` seeds (or of `check` seeds from `seed` on: another sample)
+// against reference.json within tolerances.yaml.
 GoldenCheck check_golden(const GoldenRegime& g, const std::string& size, const std::string& work_dir,
                          const std::function<void(const std::string&)>& log,
                          std::optional<std::uint64_t> seed = std::nullopt);

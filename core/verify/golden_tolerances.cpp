@@ -30,8 +30,8 @@ double floor_of(const std::string& metric) {
   return 0.0;
 }
 // The chance that another sample (another seed, compiler, machine, or a core change that sums in
-// another order) falls outside one metric's tolerance, were the metric normal. With about 140
-// metrics over the eleven regimes, the whole CI check then fails another sample about once in 70.
+// another order) falls outside one metric's tolerance, were the metric normal. With the 122
+// metrics of the eleven regimes, the whole CI check then fails another sample about once in 80.
 constexpr double kFalseAlarm = 1e-4;
 constexpr double kRelFloor = 0.01;  // and never below 1 % of the reference
 
@@ -63,6 +63,16 @@ GoldenTolerance tolerance_from_spread(const std::string& metric, const SeedSprea
       "Another seed, compiler, machine or summation order is another sample of the same statistics",
       s.n, seed_list(seeds), t, s.n - 1, kFalseAlarm, s.std, s.n, half, floor_of(metric), kRelFloor);
   return tol;
+}
+
+GoldenTolerance for_mean_of(const std::string& metric, const GoldenTolerance& one, std::size_t n, std::size_t k) {
+  if (k <= 1 || one.by_hand || n < 2) return one;
+  const double shrink = std::sqrt((1.0 / double(k) + 1.0 / double(n)) / (1.0 + 1.0 / double(n)));
+  GoldenTolerance t = one;
+  t.abs = std::max(floor_of(metric), one.abs * shrink);
+  t.reason = fmt::format("for the mean of {} seeds: {:.3g} x sqrt((1/{} + 1/{}) / (1 + 1/{})) = {:.3g}, at least {}. {}",
+                         k, one.abs, k, n, n, t.abs, floor_of(metric), one.reason);
+  return t;
 }
 
 void write_tolerances(const GoldenRegime& g, const std::string& size, const std::map<std::string, SeedSpread>& stats,
@@ -120,8 +130,7 @@ std::map<std::string, GoldenTolerance> read_tolerances(const GoldenRegime& g, co
   for (const std::string& metric : section.keys()) {
     const MapReader t = section.map(metric);
     GoldenTolerance gt{t.nonnegative_or<double>("abs", 0.0), t.nonnegative_or<double>("rel", 0.0),
-                       t.optional<std::string>("reason", "")};
-    (void)t.optional<bool>("by_hand", false);
+                       t.optional<std::string>("reason", ""), t.optional<bool>("by_hand", false)};
     out[metric] = gt;
   }
   section.finish();

@@ -30,6 +30,11 @@ struct SeedSpread {
 GoldenTolerance tolerance_from_spread(const std::string& metric, const SeedSpread& s,
                                       const std::vector<std::uint64_t>& seeds);
 
+// The tolerance of the mean of k checked seeds, from the entry for one (n reference seeds): a
+// generated entry's spread part shrinks by sqrt((1/k + 1/n) / (1 + 1/n)), never below the metric's
+// floor; an entry set by hand is what it says.
+GoldenTolerance for_mean_of(const std::string& metric, const GoldenTolerance& one, std::size_t n, std::size_t k);
+
 // Rewrites the size's section from the spread (entries marked by_hand are kept, other sections
 // too). With one seed there is no spread: the section is left as it is.
 void write_tolerances(const GoldenRegime& g, const std::string& size, const std::map<std::string, SeedSpread>& stats,

@@ -36,10 +36,11 @@ double student_t_quantile(double p, int nu) {
   return std::sqrt(double(nu) * (1.0 - x) / x);
 }
 
-double prediction_half_width(int n, double s, double alpha) {
+double prediction_half_width(int n, double s, double alpha, int k) {
   if (n < 2) throw std::invalid_argument("prediction_half_width: " + std::to_string(n) + " samples, at least 2 needed");
+  if (k < 1) throw std::invalid_argument("prediction_half_width: the mean of " + std::to_string(k) + " new samples");
   if (!(alpha > 0 && alpha < 1)) throw std::invalid_argument("prediction_half_width: alpha = " + std::to_string(alpha));
-  return student_t_quantile(1.0 - 0.5 * alpha, n - 1) * s * std::sqrt(1.0 + 1.0 / double(n));
+  return student_t_quantile(1.0 - 0.5 * alpha, n - 1) * s * std::sqrt(1.0 / double(k) + 1.0 / double(n));
 }
 
 }  // namespace demcheck

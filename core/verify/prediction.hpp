@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
-// How far one more sample may fall from the mean of n samples of a normal quantity: the two-sided
-// prediction interval mean +- t_{n-1}(1 - alpha/2) s sqrt(1 + 1/n), s the samples' standard deviation
-// (n - 1 in its denominator). The golden tolerances are built on it (core/verify/golden.cpp).
+// How far one more sample (or the mean of k more) may fall from the mean of n samples of a normal
+// quantity: the two-sided prediction interval mean +- t_{n-1}(1 - alpha/2) s sqrt(1/k + 1/n), s the
+// samples' standard deviation (n - 1 in its denominator). The golden tolerances are built on it (core/verify/golden.cpp).
 #pragma once
 
 namespace demcheck {
@@ -12,6 +12,7 @@ namespace demcheck {
 double student_t_quantile(double p, int nu);
 
 // The half-width above: a new sample lands outside it with probability alpha. n >= 2, s >= 0.
-double prediction_half_width(int n, double s, double alpha);
+// For the mean of k new samples the interval is t s sqrt(1/k + 1/n).
+double prediction_half_width(int n, double s, double alpha, int k = 1);
 
 }  // namespace demcheck

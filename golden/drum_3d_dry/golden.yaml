@@ -11,7 +11,7 @@ description: >-
 # a cell of the surface or of the wall boundary layer sits off the bulk law.
 law_max_scatter: 0.3
 sizes:
-  ci: {scene: scene_ci.yaml, seeds: [11, 12, 13, 14, 15, 16, 17, 18, 19, 20]}
+  ci: {scene: scene_ci.yaml, seeds: [11, 12, 13, 14, 15, 16, 17, 18, 19, 20], check: 5}
   paper: {scene: scene_paper.yaml, seeds: [11, 12, 13]}
 # Reading (a) of the paper's 3d x 3d x 20d kernel (physics.md 4.4): full in-plane width 3 d
 # (sd 0.5 d, cut at 3 sd), averaged over the whole drum width. From t = 40, after the surface has

@@ -11,6 +11,6 @@ description: >-
 # a cell of the surface or of the wall boundary layer sits off the bulk law.
 law_max_scatter: 0.3
 sizes:
-  ci: {scene: scene_ci.yaml, seeds: [11, 12, 13, 14, 15, 16, 17, 18, 19, 20]}
+  ci: {scene: scene_ci.yaml, seeds: [11, 12, 13, 14, 15, 16, 17, 18, 19, 20], check: 5}
   paper: {scene: scene_paper.yaml, seeds: [11, 12, 13]}
 analysis: {from: 40, axes: xz, width: 0.5, blocks: 10, resamples: 200, drum: scene}

@@ -7,7 +7,7 @@ description: >-
   steady-state momentum balance (P_xz = the load along the slope of the grains above, gravity less
   drag; P_zz = the buoyant overburden) and the flux.
 sizes:
-  ci: {scene: scene_ci.yaml, seeds: [11, 12, 13, 14, 15, 16, 17, 18, 19, 20]}
+  ci: {scene: scene_ci.yaml, seeds: [11, 12, 13, 14, 15, 16, 17, 18, 19, 20], check: 3}
   paper: {scene: scene_paper.yaml, seeds: [11]}
 # From t = 100: the flow is steady from about t = 80.
 analysis: {from: 100, axes: z, width: 0.5, blocks: 10, resamples: 200}

@@ -48,6 +48,37 @@ TEST(Golden, RegenThenCheckPassesAndATamperedReferenceFails) {
   for (const GoldenRow& r : bad.rows) EXPECT_EQ(r.pass, r.metric != "phi_mean") << r.metric;
 }
 
+// What a check catches: the CI drum with a contact friction of 0.3 instead of 0.5. Over the mean of
+// its five checked seeds the angle of repose falls by 2.5 degrees (the tolerance is 1.75: the
+// prediction interval of a mean of 5 from the spread of 10, 0.48 degrees), and the packing and Pe
+// move with it (measured 2026-12-22: five metrics fail). The same five seeds of the shipped scene pass.
+TEST(Golden, TheCiDrumWithLessFrictionFailsItsCheck) {
+  const fs::path root = fs::path(::testing::TempDir()) / "golden_power";
+  fs::remove_all(root);
+  fs::create_directories(root);
+  fs::copy(fs::path(DEMCHECK_SOURCE_DIR) / "golden" / "drum_3d_dry", root / "drum_3d_dry", fs::copy_options::recursive);
+  const fs::path scene = root / "drum_3d_dry" / "scene_ci.yaml";
+  std::string text;
+  {
+    std::ifstream in(scene);
+    text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
+  const std::string from = "friction: 0.5}";
+  ASSERT_NE(text.find(from), std::string::npos);
+  text.replace(text.find(from), from.size(), "friction: 0.3}");
+  std::ofstream(scene) << text;
+  const GoldenRegime g = load_golden((root / "drum_3d_dry").string());
+  ASSERT_EQ(g.sizes.at("ci").check, 5u);
+  const GoldenCheck c = check_golden(g, "ci", (root / "work").string(), nullptr);
+  EXPECT_EQ(c.seeds.size(), 5u);
+  EXPECT_FALSE(c.pass());
+  for (const GoldenRow& r : c.rows)
+    if (r.metric == "angle_of_repose") {
+      EXPECT_FALSE(r.pass);
+      EXPECT_LT(r.measured, r.reference - r.tolerance);  // shallower, as less friction makes it
+    }
+}
+
 // The shipped regimes, through the command as CI runs it: one test per regime, so that each has
 // the suite's timeout to itself and ctest -j runs them side by side (together they take minutes).
 std::vector<std::string> shipped_regimes() {

@@ -51,7 +51,19 @@ TEST(PredictionInterval, ANewNormalSampleFallsOutsideWithProbabilityAlpha) {
     if (std::fabs(normal(rng) - mean) > width_per_sigma * std::sqrt(var)) ++outside;
   }
   EXPECT_NEAR(outside, alpha * trials, 5 * std::sqrt(trials * alpha * (1 - alpha)));
+  // The mean of k = 3 new samples, the same bound: sqrt(1 + 1/n) in its place would give 0.1 %.
+  const double width_of_mean = prediction_half_width(n, 1.0, alpha, 3);
+  outside = 0;
+  for (int k = 0; k < trials; ++k) {
+    double x[n], mean = 0, var = 0;
+    for (double& v : x) mean += (v = normal(rng)) / n;
+    for (double v : x) var += (v - mean) * (v - mean) / (n - 1);
+    const double next = (normal(rng) + normal(rng) + normal(rng)) / 3;
+    if (std::fabs(next - mean) > width_of_mean * std::sqrt(var)) ++outside;
+  }
+  EXPECT_NEAR(outside, alpha * trials, 5 * std::sqrt(trials * alpha * (1 - alpha)));
   EXPECT_THROW(prediction_half_width(1, 1.0, alpha), std::invalid_argument);
+  EXPECT_THROW(prediction_half_width(4, 1.0, alpha, 0), std::invalid_argument);
 }
 
 TEST(GoldenTolerances, RegenRewritesItsSizeKeepsHandEntriesAndPaperBorrowsCi) {
@@ -77,6 +89,12 @@ TEST(GoldenTolerances, RegenRewritesItsSizeKeepsHandEntriesAndPaperBorrowsCi) {
   EXPECT_EQ(ci.at("mu_mean").abs, 0.25);
   EXPECT_EQ(ci.at("mu_mean").reason, "set by hand");
   EXPECT_EQ(ci.at("n_valid").abs, 2.0);  // the cell floor: the seeds agree exactly
+  // The mean of k = 4 checked seeds: the spread part shrinks by sqrt((1/4 + 1/5) / (1 + 1/5)); the
+  // cell floor and the hand-set entry stay.
+  EXPECT_NEAR(for_mean_of("c_mu", ci.at("c_mu"), 5, 4).abs, ci.at("c_mu").abs * std::sqrt(0.45 / 1.2), 1e-15);
+  EXPECT_EQ(for_mean_of("n_valid", ci.at("n_valid"), 5, 4).abs, 2.0);
+  EXPECT_EQ(for_mean_of("mu_mean", ci.at("mu_mean"), 5, 4).abs, 0.25);
+  EXPECT_EQ(for_mean_of("c_mu", ci.at("c_mu"), 5, 1).abs, ci.at("c_mu").abs);
   bool fell_back = false;
   EXPECT_EQ(read_tolerances(g, "paper", &fell_back).at("c_mu").abs, ci.at("c_mu").abs);
   EXPECT_TRUE(fell_back);
