@@ -28,5 +28,6 @@ demcheck_suite(stability stability)
 demcheck_suite(analysis analysis)
 demcheck_suite(lammps lammps)
 demcheck_suite(golden golden)
+demcheck_suite(tolerances unit)  # the golden tolerance rule alone: fast, so the sanitizer pass runs it
 demcheck_suite(sweep sweep)
 demcheck_suite(report report)
