@@ -142,6 +142,8 @@ std::map<std::string, double> run_golden(const GoldenRegime& g, const std::strin
 void regen_golden(const GoldenRegime& g, const std::string& size, const std::string& work_dir,
                   const std::function<void(const std::string&)>& log) {
   const GoldenSize& gs = g.sizes.at(size);
+  // A bad tolerances.yaml is found before the runs, not after them.
+  if (std::filesystem::exists(g.dir + "/tolerances.yaml")) (void)read_tolerance_file(g.dir + "/tolerances.yaml");
   std::map<std::string, std::vector<double>> values;
   double seconds = 0;
   for (std::uint64_t seed : gs.seeds) {
@@ -157,10 +159,19 @@ void regen_golden(const GoldenRegime& g, const std::string& size, const std::str
   r["seeds"] = gs.seeds;
   std::map<std::string, SeedSpread> stats;
   for (const auto& [k, v] : values) {
-    double mean = 0, var = 0;
-    for (double x : v) mean += x / double(v.size());
-    for (double x : v) var += (x - mean) * (x - mean) / double(std::max<std::size_t>(1, v.size() - 1));
-    stats[k] = {mean, std::sqrt(var), v.size()};
+    // over the seeds that define the metric (a NaN is written as null)
+    std::vector<double> defined;
+    std::vector<std::uint64_t> undefined;
+    for (std::size_t i = 0; i < v.size(); ++i)
+      if (std::isnan(v[i])) undefined.push_back(gs.seeds[i]);
+      else defined.push_back(v[i]);
+    if (!undefined.empty() && !defined.empty() && log)
+      log(fmt::format("warning: {} is undefined in seed(s) {}: its reference and tolerance come from the {} others", k,
+                      fmt::join(undefined, ", "), defined.size()));
+    double mean = defined.empty() ? std::nan("") : 0.0, var = 0;
+    for (double x : defined) mean += x / double(defined.size());
+    for (double x : defined) var += (x - mean) * (x - mean) / double(std::max<std::size_t>(1, defined.size() - 1));
+    stats[k] = {mean, std::sqrt(var), defined.size()};
     r["metrics"][k] = {{"mean", mean}, {"std", std::sqrt(var)}, {"values", v}};
   }
   const auto prov = provenance();
@@ -180,7 +191,9 @@ GoldenCheck compare_golden(const GoldenRegime& g, const std::string& size, const
   if (!ref.contains(size)) throw IoError(g.dir + "/reference.json: no '" + size + "' reference (regen it)");
   bool fell_back = false;
   const std::map<std::string, GoldenTolerance> tols = read_tolerances(g, size, &fell_back);
-  const std::size_t n = ref[size].contains("seeds") ? ref[size]["seeds"].size() : 1;
+  // the reference seeds the tolerances were built from (the ci ones where this size borrows them)
+  const nlohmann::json& from = fell_back && ref.contains("ci") ? ref["ci"] : ref[size];
+  const std::size_t n = from.contains("seeds") ? from["seeds"].size() : 1;
   GoldenCheck c;
   c.regime = g.name;
   c.size = size;
@@ -211,14 +224,26 @@ GoldenCheck check_golden(const GoldenRegime& g, const std::string& size, const s
   std::vector<std::uint64_t> seeds(gs.seeds.begin(), gs.seeds.begin() + std::ptrdiff_t(gs.check));
   if (seed)
     for (std::size_t i = 0; i < seeds.size(); ++i) seeds[i] = *seed + i;
-  std::map<std::string, double> mean;
+  // each metric's mean over the seeds that define it; undefined (NaN) only if none does
+  std::map<std::string, double> sum;
+  std::map<std::string, std::vector<std::uint64_t>> defined_in, undefined_in;
   double seconds = 0;
   for (std::uint64_t s : seeds) {
     double one = 0;
-    for (const auto& [k, v] : run_golden(g, size, s, work_dir, log, &one)) mean[k] += v / double(seeds.size());
+    for (const auto& [k, v] : run_golden(g, size, s, work_dir, log, &one)) {
+      sum[k] += std::isnan(v) ? 0.0 : v;
+      (std::isnan(v) ? undefined_in : defined_in)[k].push_back(s);
+    }
     seconds += one;
   }
+  std::map<std::string, double> mean;
+  for (const auto& [k, total] : sum)
+    mean[k] = defined_in[k].empty() ? std::nan("") : total / double(defined_in[k].size());
   GoldenCheck c = compare_golden(g, size, mean, seeds.size());
+  for (GoldenRow& row : c.rows)
+    if (!undefined_in[row.metric].empty() && !defined_in[row.metric].empty())
+      row.reason = fmt::format("(undefined in seed(s) {}: the mean of the others) {}", fmt::join(undefined_in[row.metric], ", "),
+                               row.reason);
   c.seeds = seeds;
   c.run_seconds = seconds;
   return c;

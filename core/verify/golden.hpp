@@ -9,8 +9,8 @@
 //
 // `regen` runs every seed of a size and writes reference.json and the size's tolerances (the
 // prediction interval of one new sample from the seeds' spread, never below a floor:
-// core/verify/golden_tolerances.hpp). `check` runs the size's first seed (or another) once and
-// compares each metric with the reference mean.
+// core/verify/golden_tolerances.hpp). `check` runs the size's first `check` seeds (or as many
+// from another seed on) and compares the mean of each metric with the reference mean.
 #pragma once
 #include <functional>
 #include <map>

@@ -70,9 +70,28 @@ GoldenTolerance for_mean_of(const std::string& metric, const GoldenTolerance& on
   const double shrink = std::sqrt((1.0 / double(k) + 1.0 / double(n)) / (1.0 + 1.0 / double(n)));
   GoldenTolerance t = one;
   t.abs = std::max(floor_of(metric), one.abs * shrink);
-  t.reason = fmt::format("for the mean of {} seeds: {:.3g} x sqrt((1/{} + 1/{}) / (1 + 1/{})) = {:.3g}, at least {}. {}",
-                         k, one.abs, k, n, n, t.abs, floor_of(metric), one.reason);
+  t.reason = fmt::format("for the mean of {} seeds: max({:.3g} x sqrt((1/{} + 1/{}) / (1 + 1/{})), floor {}) = {:.3g}. {}",
+                         k, one.abs, k, n, n, floor_of(metric), t.abs, one.reason);
   return t;
+}
+
+ToleranceFile read_tolerance_file(const std::string& path) {
+  const YamlDoc doc = YamlDoc::from_file(path);
+  const MapReader root = doc.root();
+  ToleranceFile out;
+  for (const std::string& size : root.keys()) {
+    if (size != "ci" && size != "paper")
+      throw root.error(size, "expected the sections 'ci' and 'paper' (a file without sections predates 2026-12-22: "
+                             "rerun `demcheck golden regen`)");
+    const MapReader section = root.map(size);
+    for (const std::string& metric : section.keys()) {
+      const MapReader t = section.map(metric);
+      out[size][metric] = GoldenTolerance{t.nonnegative_or<double>("abs", 0.0), t.nonnegative_or<double>("rel", 0.0),
+                                          t.optional<std::string>("reason", ""), t.optional<bool>("by_hand", false)};
+    }
+  }
+  root.finish();
+  return out;
 }
 
 void write_tolerances(const GoldenRegime& g, const std::string& size, const std::map<std::string, SeedSpread>& stats,
@@ -83,29 +102,37 @@ void write_tolerances(const GoldenRegime& g, const std::string& size, const std:
     if (log) log(fmt::format("{}: one seed gives no spread; the {} tolerances stay as they are", path, size));
     return;
   }
-  YAML::Node old = std::filesystem::exists(path) ? YAML::LoadFile(path) : YAML::Node(YAML::NodeType::Map);
-  const YAML::Node old_section = old[size];
+  ToleranceFile file = std::filesystem::exists(path) ? read_tolerance_file(path) : ToleranceFile{};
+  std::map<std::string, GoldenTolerance> fresh;
+  for (const auto& [metric, t] : file[size])
+    if (t.by_hand) fresh[metric] = t;  // kept, measured or not
+  for (const auto& [metric, spread] : stats) {
+    if (fresh.count(metric)) continue;
+    if (spread.n >= 2) {
+      fresh[metric] = tolerance_from_spread(metric, spread, seeds);
+    } else {
+      GoldenTolerance t;
+      t.abs = floor_of(metric);
+      t.rel = spread.n == 1 ? kRelFloor : 0.0;
+      t.reason = spread.n == 1 ? fmt::format("defined in one seed only: its floor ({}) and {} of the reference",
+                                             floor_of(metric), kRelFloor)
+                               : "undefined in every seed: a check agrees only where it is undefined too";
+      fresh[metric] = t;
+    }
+  }
+  file[size] = fresh;
   YAML::Emitter e;
   e << YAML::Comment(fmt::format("Tolerances of {}, per size; the {} section was written by `demcheck golden regen` "
                                  "on {}. An entry with by_hand: true is kept by regen; write its reason.",
                                  g.name, size, now_iso()));
   e << YAML::BeginMap;
-  for (const char* sz : {"ci", "paper"}) {
-    if (sz != size) {
-      if (old[sz]) e << YAML::Key << sz << YAML::Value << old[sz];
-      continue;
-    }
+  for (const auto& [sz, section] : file) {
     e << YAML::Key << sz << YAML::Value << YAML::BeginMap;
-    for (const auto& [metric, spread] : stats) {
-      const YAML::Node kept = old_section ? old_section[metric] : YAML::Node();
-      e << YAML::Key << metric << YAML::Value;
-      if (kept && kept["by_hand"] && kept["by_hand"].as<bool>()) {
-        e << kept;
-        continue;
-      }
-      const GoldenTolerance t = tolerance_from_spread(metric, spread, seeds);
-      e << YAML::BeginMap << YAML::Key << "abs" << YAML::Value << t.abs << YAML::Key << "rel" << YAML::Value << t.rel
-        << YAML::Key << "reason" << YAML::Value << t.reason << YAML::EndMap;
+    for (const auto& [metric, t] : section) {
+      e << YAML::Key << metric << YAML::Value << YAML::BeginMap << YAML::Key << "abs" << YAML::Value << t.abs
+        << YAML::Key << "rel" << YAML::Value << t.rel << YAML::Key << "reason" << YAML::Value << t.reason;
+      if (t.by_hand) e << YAML::Key << "by_hand" << YAML::Value << true;
+      e << YAML::EndMap;
     }
     e << YAML::EndMap;
   }
@@ -116,25 +143,13 @@ void write_tolerances(const GoldenRegime& g, const std::string& size, const std:
 
 std::map<std::string, GoldenTolerance> read_tolerances(const GoldenRegime& g, const std::string& size,
                                                        bool* fell_back) {
-  const YamlDoc doc = YamlDoc::from_file(g.dir + "/tolerances.yaml");
-  const MapReader root = doc.root();
-  for (const std::string& k : root.keys())
-    if (k != "ci" && k != "paper")
-      throw root.error(k, "expected the sections 'ci' and 'paper' (a file without sections predates 2026-12-22: "
-                          "rerun `demcheck golden regen`)");
-  const bool own = root.has_map(size);
-  if (!own && !root.has_map("ci")) throw root.error_here("no '" + size + "' nor 'ci' section");
+  const std::string path = g.dir + "/tolerances.yaml";
+  const ToleranceFile file = read_tolerance_file(path);
+  const bool own = file.count(size) > 0;
+  if (!own && !file.count("ci"))
+    throw IoError(path + ": no '" + size + "' section" + (size == "ci" ? "" : " nor a 'ci' one") + " (regen it)");
   if (fell_back) *fell_back = !own;
-  const MapReader section = root.map(own ? size : "ci");
-  std::map<std::string, GoldenTolerance> out;
-  for (const std::string& metric : section.keys()) {
-    const MapReader t = section.map(metric);
-    GoldenTolerance gt{t.nonnegative_or<double>("abs", 0.0), t.nonnegative_or<double>("rel", 0.0),
-                       t.optional<std::string>("reason", ""), t.optional<bool>("by_hand", false)};
-    out[metric] = gt;
-  }
-  section.finish();
-  return out;
+  return file.at(own ? size : "ci");
 }
 
 }  // namespace demcheck

@@ -19,10 +19,16 @@
 
 namespace demcheck {
 
+// A metric over the seeds that define it (NaN ones, e.g. c_mu without a closed cell, left out).
 struct SeedSpread {
   double mean = 0, std = 0;  // std with n - 1 in its denominator
   std::size_t n = 0;
 };
+
+// tolerances.yaml: size -> metric -> tolerance. InputError with file:line:col on bad content (a
+// file without sections, a key that is not a size or not a tolerance's).
+using ToleranceFile = std::map<std::string, std::map<std::string, GoldenTolerance>>;
+ToleranceFile read_tolerance_file(const std::string& path);
 
 // The tolerance the rule gives a metric: the half-width of the prediction interval of one new
 // sample (core/verify/prediction.hpp) at a false-alarm probability of 1e-4, never below the
@@ -35,8 +41,9 @@ GoldenTolerance tolerance_from_spread(const std::string& metric, const SeedSprea
 // floor; an entry set by hand is what it says.
 GoldenTolerance for_mean_of(const std::string& metric, const GoldenTolerance& one, std::size_t n, std::size_t k);
 
-// Rewrites the size's section from the spread (entries marked by_hand are kept, other sections
-// too). With one seed there is no spread: the section is left as it is.
+// Rewrites the size's section from the spread (entries marked by_hand are kept, measured or not;
+// the other section too). With one seed there is no spread: the section is left as it is. A metric
+// defined in fewer than two seeds gets its floor.
 void write_tolerances(const GoldenRegime& g, const std::string& size, const std::map<std::string, SeedSpread>& stats,
                       const std::function<void(const std::string&)>& log);
 

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: MIT
 // How far one more sample (or the mean of k more) may fall from the mean of n samples of a normal
 // quantity: the two-sided prediction interval mean +- t_{n-1}(1 - alpha/2) s sqrt(1/k + 1/n), s the
-// samples' standard deviation (n - 1 in its denominator). The golden tolerances are built on it (core/verify/golden.cpp).
+// samples' standard deviation (n - 1 in its denominator). The golden tolerances are built on it
+// (core/verify/golden_tolerances.cpp).
 #pragma once
 
 namespace demcheck {

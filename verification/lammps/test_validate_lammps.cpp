@@ -7,9 +7,10 @@
 // paper's law; the same continuation with friction 0 or with the stiffness in wrong units (1/1000)
 // must fail, and the validation must name the symptom.
 //
-// The reference's tolerances are 4 seed-to-seed sigmas of the core's CI runs (golden/
-// dry_shear_2d_le/tolerances.yaml): a LAMMPS run of the same physics is another sample. Measured
-// (seed 11): c_mu 0.434 against 0.421 +- 0.039; friction 0: c_mu 0.335 (the paper's mu_c = 0
+// The reference's tolerances are the prediction interval of one new sample from the core's ten CI
+// seeds (golden/dry_shear_2d_le/tolerances.yaml, golden/README.md): a LAMMPS run of the same
+// physics is another sample. Measured (seed 11, against the three-seed reference of 2026-12-13):
+// c_mu 0.434 against 0.421 +- 0.039 (now 0.430 +- 0.081); friction 0: c_mu 0.335 (the paper's mu_c = 0
 // value, about 0.3); stiffness / 1000: no valid cell at all (the grains overlap through each
 // other). Normal damping off leaves the bulk numbers inside their tolerances, as the paper says
 // (c_mu is the same for e = 0.1 and 0.9): it fails on the contact law identified from the dumps

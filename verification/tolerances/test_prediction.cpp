@@ -21,7 +21,7 @@ TEST(StudentT, QuantileMatchesTheClosedFormsForOneAndTwoDegreesOfFreedom) {
   // nu = 1 is the Cauchy law, t = tan(pi (p - 1/2)); nu = 2 has t = (2p - 1) / sqrt(2 p (1 - p)).
   // The bisection runs until the bracket stops shrinking and Eigen's betainc is good to about
   // 1e-14 relative, so 1e-9 relative leaves room and still catches a wrong law (a z quantile
-  // instead of t is off by a factor 6 at nu = 2, p = 0.99995).
+  // instead of t gives 3.89 for 99.99 at nu = 2, p = 0.99995).
   for (double p : {0.6, 0.975, 0.995, 0.99995}) {
     const double cauchy = std::tan(M_PI * (p - 0.5));
     const double two = (2 * p - 1) / std::sqrt(2 * p * (1 - p));
@@ -51,7 +51,7 @@ TEST(PredictionInterval, ANewNormalSampleFallsOutsideWithProbabilityAlpha) {
     if (std::fabs(normal(rng) - mean) > width_per_sigma * std::sqrt(var)) ++outside;
   }
   EXPECT_NEAR(outside, alpha * trials, 5 * std::sqrt(trials * alpha * (1 - alpha)));
-  // The mean of k = 3 new samples, the same bound: sqrt(1 + 1/n) in its place would give 0.1 %.
+  // The mean of k = 3 new samples, the same bound: sqrt(1 + 1/n) in its place would give 0.57 %.
   const double width_of_mean = prediction_half_width(n, 1.0, alpha, 3);
   outside = 0;
   for (int k = 0; k < trials; ++k) {
@@ -71,18 +71,26 @@ TEST(GoldenTolerances, RegenRewritesItsSizeKeepsHandEntriesAndPaperBorrowsCi) {
   fs::create_directories(dir);
   std::ofstream(dir / "tolerances.yaml") << "ci:\n  c_mu: {abs: 9, rel: 0, reason: old}\n"
                                             "  mu_mean: {abs: 0.25, rel: 0, reason: set by hand, by_hand: true}\n"
-                                            "  gone: {abs: 1, rel: 0, reason: a metric no longer measured}\n";
+                                            "  gone: {abs: 1, rel: 0, reason: a metric no longer measured}\n"
+                                            "  kept: {abs: 3, rel: 0, reason: by hand and not measured, by_hand: true}\n";
   GoldenRegime g;
   g.name = "t";
   g.dir = dir.string();
   g.sizes["ci"] = {"scene.yaml", {11, 12, 13, 14, 15}};
   g.sizes["paper"] = {"scene.yaml", {11}};
-  const std::map<std::string, SeedSpread> stats = {{"c_mu", {0.4, 0.002, 5}}, {"mu_mean", {0.3, 0.001, 5}},
-                                                    {"n_valid", {40, 0, 5}}};
+  // i_mean is undefined (NaN) in every seed, pe_mean defined in one only
+  const std::map<std::string, SeedSpread> stats = {{"c_mu", {0.4, 0.002, 5}},   {"mu_mean", {0.3, 0.001, 5}},
+                                                    {"n_valid", {40, 0, 5}},     {"i_mean", {std::nan(""), 0, 0}},
+                                                    {"pe_mean", {0.7, 0, 1}}};
   write_tolerances(g, "ci", stats, nullptr);
   write_tolerances(g, "paper", stats, nullptr);  // one seed: no section written
   const std::map<std::string, GoldenTolerance> ci = read_tolerances(g, "ci");
-  ASSERT_EQ(ci.size(), 3u);  // "gone" is dropped, being neither measured nor by hand
+  ASSERT_EQ(ci.size(), 6u);  // "gone" is dropped, being neither measured nor by hand; "kept" stays
+  EXPECT_EQ(ci.at("kept").abs, 3.0);
+  EXPECT_TRUE(ci.at("kept").by_hand);
+  EXPECT_EQ(ci.at("i_mean").abs, 0.0);  // finite in the file: only "both undefined" agrees
+  EXPECT_EQ(ci.at("pe_mean").abs, 0.0);  // one seed: its floor (0 for Pe) and 1 %
+  EXPECT_EQ(ci.at("pe_mean").rel, 0.01);
   // t_4(1 - 5e-5) = 15.544101 (scipy.stats.t.ppf), x 0.002 x sqrt(1.2) = 0.034055
   EXPECT_NEAR(ci.at("c_mu").abs, 15.544101 * 0.002 * std::sqrt(1.2), 1e-5);
   EXPECT_EQ(ci.at("c_mu").rel, 0.01);
@@ -112,4 +120,9 @@ TEST(GoldenTolerances, RegenRewritesItsSizeKeepsHandEntriesAndPaperBorrowsCi) {
   } catch (const std::exception& e) {
     EXPECT_NE(std::string(e.what()).find("golden regen"), std::string::npos) << e.what();
   }
+  // and regen does not write over it (which would lose its entries)
+  EXPECT_THROW(write_tolerances(g, "ci", stats, nullptr), std::exception);
+  std::ifstream in(dir / "tolerances.yaml");
+  EXPECT_EQ(std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()),
+            "c_mu: {abs: 9, rel: 0, reason: old}\n");
 }
