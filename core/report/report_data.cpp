@@ -6,7 +6,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <ctime>
 #include <fstream>
 #include <set>
 #include <thread>
@@ -196,10 +195,7 @@ nlohmann::json gather_report_data(const ReportInputs& in) {
   nlohmann::json d;
   d["name"] = in.name;
   d["title"] = in.title.empty() ? "demcheck report: " + in.name : in.title;
-  const std::time_t t = std::time(nullptr);
-  char buf[32];
-  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
-  d["created"] = buf;
+  d["created"] = utc_now_iso();
   std::vector<nlohmann::json> sweeps;
   d["regimes"] = nlohmann::json::array();
   for (const std::string& dir : in.sweeps) {

@@ -3,6 +3,7 @@
 
 #include <unistd.h>
 
+#include <ctime>
 #include <string>
 
 #include "core/git_revision.hpp"
@@ -21,6 +22,13 @@ std::map<std::string, std::string> provenance() {
           {"build_type", DEMCHECK_BUILD_TYPE},
           {"host", host},
           {"threads", std::to_string(threads())}};
+}
+
+std::string utc_now_iso() {
+  const std::time_t t = std::time(nullptr);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
+  return buf;
 }
 
 }  // namespace demcheck

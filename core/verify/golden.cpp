@@ -3,7 +3,6 @@
 
 #include <chrono>
 #include <cmath>
-#include <ctime>
 #include <filesystem>
 #include <fstream>
 
@@ -20,13 +19,6 @@
 
 namespace demcheck {
 namespace {
-
-std::string now_iso() {
-  const std::time_t t = std::time(nullptr);
-  char buf[32];
-  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
-  return buf;
-}
 
 nlohmann::json read_json(const std::string& path) {
   std::ifstream in(path);
@@ -176,7 +168,7 @@ void regen_golden(const GoldenRegime& g, const std::string& size, const std::str
   }
   const auto prov = provenance();
   r["produced_by"] = {{"command", fmt::format("demcheck golden regen {} --size {}", g.name, size)},
-                      {"date", now_iso()},
+                      {"date", utc_now_iso()},
                       {"run_seconds", seconds},
                       {"provenance", prov}};
   write_file_atomically(ref_path, ref.dump(2) + "\n");

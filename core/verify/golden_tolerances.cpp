@@ -2,7 +2,6 @@
 #include "core/verify/golden_tolerances.hpp"
 
 #include <cmath>
-#include <ctime>
 #include <filesystem>
 
 #include <fmt/format.h>
@@ -10,6 +9,7 @@
 
 #include "core/io/io_error.hpp"
 #include "core/util/atomic_file.hpp"
+#include "core/util/provenance.hpp"
 #include "core/util/yaml_reader.hpp"
 #include "core/verify/prediction.hpp"
 
@@ -35,13 +35,6 @@ double floor_of(const std::string& metric) {
 constexpr double kFalseAlarm = 1e-4;
 constexpr double kRelFloor = 0.01;  // and never below 1 % of the reference
 
-std::string now_iso() {
-  const std::time_t t = std::time(nullptr);
-  char buf[32];
-  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
-  return buf;
-}
-
 std::string seed_list(const std::vector<std::uint64_t>& seeds) {
   bool consecutive = seeds.size() > 2;
   for (std::size_t i = 1; i < seeds.size(); ++i) consecutive = consecutive && seeds[i] == seeds[i - 1] + 1;
@@ -58,10 +51,11 @@ GoldenTolerance tolerance_from_spread(const std::string& metric, const SeedSprea
   tol.abs = std::max(half, floor_of(metric));
   tol.rel = kRelFloor;
   tol.reason = fmt::format(
-      "prediction interval of one new sample from the {} seeds {}: t = {:.3g} (Student, {} degrees of freedom, "
+      "prediction interval of one new sample from {} seeds {}: t = {:.3g} (Student, {} degrees of freedom, "
       "two-sided {:g}) x sigma {:.3g} x sqrt(1 + 1/{}) = {:.3g}; at least {} absolute and {} of the reference. "
       "Another seed, compiler, machine or summation order is another sample of the same statistics",
-      s.n, seed_list(seeds), t, s.n - 1, kFalseAlarm, s.std, s.n, half, floor_of(metric), kRelFloor);
+      s.n == seeds.size() ? fmt::format("the {}", s.n) : fmt::format("{} of the {} (the others leave it undefined)", s.n, seeds.size()),
+      seed_list(seeds), t, s.n - 1, kFalseAlarm, s.std, s.n, half, floor_of(metric), kRelFloor);
   return tol;
 }
 
@@ -124,7 +118,7 @@ void write_tolerances(const GoldenRegime& g, const std::string& size, const std:
   YAML::Emitter e;
   e << YAML::Comment(fmt::format("Tolerances of {}, per size; the {} section was written by `demcheck golden regen` "
                                  "on {}. An entry with by_hand: true is kept by regen; write its reason.",
-                                 g.name, size, now_iso()));
+                                 g.name, size, utc_now_iso()));
   e << YAML::BeginMap;
   for (const auto& [sz, section] : file) {
     e << YAML::Key << sz << YAML::Value << YAML::BeginMap;

@@ -51,7 +51,8 @@ TEST(Golden, RegenThenCheckPassesAndATamperedReferenceFails) {
 // What a check catches: the CI drum with a contact friction of 0.3 instead of 0.5. Over the mean of
 // its five checked seeds the angle of repose falls by 2.5 degrees (the tolerance is 1.75: the
 // prediction interval of a mean of 5 from the spread of 10, 0.48 degrees), and the packing and Pe
-// move with it (measured 2026-12-22: five metrics fail). The same five seeds of the shipped scene pass.
+// move with it (measured 2026-12-22: five metrics fail). The same five seeds of the shipped scene pass
+// (ShippedRegime.PassesAtCiSize/drum_3d_dry).
 TEST(Golden, TheCiDrumWithLessFrictionFailsItsCheck) {
   const fs::path root = fs::path(::testing::TempDir()) / "golden_power";
   fs::remove_all(root);
@@ -72,11 +73,14 @@ TEST(Golden, TheCiDrumWithLessFrictionFailsItsCheck) {
   const GoldenCheck c = check_golden(g, "ci", (root / "work").string(), nullptr);
   EXPECT_EQ(c.seeds.size(), 5u);
   EXPECT_FALSE(c.pass());
+  bool angle = false;
   for (const GoldenRow& r : c.rows)
     if (r.metric == "angle_of_repose") {
+      angle = true;
       EXPECT_FALSE(r.pass);
       EXPECT_LT(r.measured, r.reference - r.tolerance);  // shallower, as less friction makes it
     }
+  EXPECT_TRUE(angle);  // a drum regime's check has the angle of repose
 }
 
 // The shipped regimes, through the command as CI runs it: one test per regime, so that each has

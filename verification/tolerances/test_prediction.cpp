@@ -91,6 +91,9 @@ TEST(GoldenTolerances, RegenRewritesItsSizeKeepsHandEntriesAndPaperBorrowsCi) {
   EXPECT_EQ(ci.at("i_mean").abs, 0.0);  // finite in the file: only "both undefined" agrees
   EXPECT_EQ(ci.at("pe_mean").abs, 0.0);  // one seed: its floor (0 for Pe) and 1 %
   EXPECT_EQ(ci.at("pe_mean").rel, 0.01);
+  // A metric four of the five seeds define: its reason says so.
+  EXPECT_NE(tolerance_from_spread("c_mu", {0.4, 0.002, 4}, g.sizes["ci"].seeds).reason.find("4 of the 5"),
+            std::string::npos);
   // t_4(1 - 5e-5) = 15.544101 (scipy.stats.t.ppf), x 0.002 x sqrt(1.2) = 0.034055
   EXPECT_NEAR(ci.at("c_mu").abs, 15.544101 * 0.002 * std::sqrt(1.2), 1e-5);
   EXPECT_EQ(ci.at("c_mu").rel, 0.01);
