@@ -120,6 +120,20 @@ RunResult run_scene(const Scene& sc, const RunOptions& opt) {
     *opt.log << fmt::format(", dt*omega_max = {:.3g} (limit {})\n", s.dt * ti.omega_max, kStabilityLimit);
   }
 
+  // A resumed run is restored before any output file is opened: a checkpoint that does not fit,
+  // or one already at the run's end, then leaves an existing output as it was.
+  VelocityVerlet vv(s);
+  if (!opt.resume_from.empty()) {
+    if (checkpoint_scene_text(opt.resume_from) != sc.text)
+      throw SceneError(opt.resume_from + ": the checkpoint was written by another scene text than " + sc.source +
+                       "; resume with the scene it was written with");
+    restore_checkpoint(opt.resume_from, s);
+    if (s.step >= steps)
+      throw SceneError(fmt::format("{}: the checkpoint is at step {} (t = {:.6g}) and this run ends at step {}: "
+                                   "nothing is left to run (the steps count from the scene's start; ask for more)",
+                                   opt.resume_from, s.step, s.time, steps));
+    if (opt.log) *opt.log << fmt::format("resumed from {} at step {}, t = {:.6g}\n", opt.resume_from, s.step, s.time);
+  }
   const std::string out = opt.output_file.empty() ? sc.output_file : opt.output_file;
   std::unique_ptr<H5mdWriter> h5;
   std::unique_ptr<LammpsDumpWriter> dump;
@@ -153,15 +167,8 @@ RunResult run_scene(const Scene& sc, const RunOptions& opt) {
   };
   const bool want_frames = h5 || dump || opt.on_frame;
 
-  VelocityVerlet vv(s);
   contacts.clear();
-  if (!opt.resume_from.empty()) {
-    if (checkpoint_scene_text(opt.resume_from) != sc.text)
-      throw SceneError(opt.resume_from + ": the checkpoint was written by another scene text than " + sc.source +
-                       "; resume with the scene it was written with");
-    restore_checkpoint(opt.resume_from, s);
-    if (opt.log) *opt.log << fmt::format("resumed from {} at step {}, t = {:.6g}\n", opt.resume_from, s.step, s.time);
-  } else {
+  if (opt.resume_from.empty()) {
     vv.setup(want_frames ? &contacts : nullptr);
     if (want_frames) emit();
   }

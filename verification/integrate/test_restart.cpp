@@ -8,6 +8,9 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cstdio>
+#include <fstream>
+
 #include "core/integrate/run.hpp"
 #include "core/io/checkpoint.hpp"
 #include "core/io/hdf5_handle.hpp"
@@ -116,6 +119,44 @@ TEST(Restart, CheckpointOfAnotherSceneIsRefused) {
   const std::string ckpt = ::testing::TempDir() + "/other_" + std::to_string(getpid()) + ".ckpt.h5";
   run_to(kCell, 20, "", ckpt);
   EXPECT_THROW(run_to(embedded_scene_text("default"), 40, ckpt, ""), SceneError);
+}
+
+// A checkpoint at (or past) the run's end leaves nothing to run: refused with the steps named,
+// before the output file is opened, so that an existing output is left as it was.
+TEST(Restart, ACheckpointAtTheRunsEndIsRefusedAndTheOutputKept) {
+  const std::string dir = ::testing::TempDir(), tag = std::to_string(getpid());
+  const std::string ckpt = dir + "/end_" + tag + ".ckpt.h5", out = dir + "/end_" + tag + ".h5";
+  run_to(kCell, 20, "", ckpt);
+  { std::ofstream(out) << "an earlier run's output\n"; }
+  for (std::int64_t steps : {20, 10}) {
+    Scene sc = load_scene_text(kCell, "restart");
+    sc.steps = steps;
+    sc.duration = 0;
+    sc.output_file = out;
+    RunOptions o;
+    o.progress = false;
+    o.resume_from = ckpt;
+    try {
+      run_scene(sc, o);
+      ADD_FAILURE() << "a resume at step 20 to step " << steps << " ran";
+    } catch (const SceneError& e) {
+      EXPECT_NE(std::string(e.what()).find("at step 20"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("ends at step " + std::to_string(steps)), std::string::npos) << e.what();
+    }
+    std::ifstream in(out);
+    std::string line;
+    std::getline(in, line);
+    EXPECT_EQ(line, "an earlier run's output") << "the output file was opened";
+  }
+  Scene sc = load_scene_text(kCell, "restart");  // and one step more runs
+  sc.steps = 21;
+  sc.duration = 0;
+  sc.output_file.clear();
+  RunOptions o;
+  o.progress = false;
+  o.resume_from = ckpt;
+  EXPECT_EQ(run_scene(sc, o).steps, 21);
+  std::remove(out.c_str());
 }
 
 // Checkpoints store the pairs as 32-bit integers; older ones (version 3 and before) as doubles.
