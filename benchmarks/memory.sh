@@ -27,10 +27,7 @@ if [ ! -x "$BUILD/demcheck" ]; then
 fi
 tmp="$(mktemp -d)"
 trap 'rm -rf "$tmp"' EXIT
-edge="$(awk -v n="$N" 'BEGIN {e = 18 * (n / 4000) ^ (1 / 3); s = 1.1 * int(n ^ (1 / 3) + 0.999999) + 0.01; printf "%.4f", (e > s ? e : s)}')"
-sed -e "s/size: \[18, 18, 18\]/size: [$edge, $edge, $edge]/" -e "s/count: 4000/count: $N/" \
-    -e "s|file: shear3d.h5|file: $tmp/big.h5|" "$ROOT/core/scene/embedded/shear3d_le.yaml" >"$tmp/scene.yaml"
-grep -q "count: $N" "$tmp/scene.yaml" || { echo "memory.sh: the embedded scene changed; update this script" >&2; exit 2; }
+edge="$("$ROOT/benchmarks/grow_scene.sh" "$N" "$tmp/scene.yaml" --output "$tmp/big.h5")"
 OMP_NUM_THREADS=1 /usr/bin/time -v "$BUILD/demcheck" run "$tmp/scene.yaml" --steps "$STEPS" --no-progress \
   >"$tmp/run.txt" 2>"$tmp/time.txt" || { cat "$tmp/run.txt" "$tmp/time.txt" >&2; exit 1; }
 kib="$(sed -n 's/.*Maximum resident set size (kbytes): *//p' "$tmp/time.txt")"

@@ -38,12 +38,8 @@ if [ ! -x "$BUILD/demcheck" ]; then
 fi
 tmp="$(mktemp -d)"
 trap 'rm -rf "$tmp"' EXIT
-base="$ROOT/core/scene/embedded/shear3d_le.yaml"
 for n in "${sizes[@]}"; do
-  edge="$(awk -v n="$n" 'BEGIN {e = 18 * (n / 4000) ^ (1 / 3); s = 1.1 * int(n ^ (1 / 3) + 0.999999) + 0.01; printf "%.4f", (e > s ? e : s)}')"
-  sed -e "s/size: \[18, 18, 18\]/size: [$edge, $edge, $edge]/" -e "s/count: 4000/count: $n/" -e '/^output:/d' "$base" >"$tmp/n$n.yaml"
-  grep -q "count: $n" "$tmp/n$n.yaml" && ! grep -q "^output:" "$tmp/n$n.yaml" ||
-    { echo "scaling.sh: the embedded scene changed; update this script" >&2; exit 2; }
+  "$ROOT/benchmarks/grow_scene.sh" "$n" "$tmp/n$n.yaml" --no-output >/dev/null
 done
 for r in $(seq "$RUNS"); do
   for n in "${sizes[@]}"; do
