@@ -19,7 +19,7 @@ esac
 edge="$(awk -v n="$n" 'BEGIN {e = 18 * (n / 4000) ^ (1 / 3); s = 1.1 * int(n ^ (1 / 3) + 0.999999) + 0.01; printf "%.4f", (e > s ? e : s)}')"
 sed -e "s/size: \[18, 18, 18\]/size: [$edge, $edge, $edge]/" -e "s/count: 4000/count: $n/" "${output[@]}" \
   "$ROOT/core/scene/embedded/shear3d_le.yaml" >"$out"
-grep -q "count: $n" "$out" && grep -q "size: \[$edge, $edge, $edge\]" "$out" ||
+grep -q "count: $n\$" "$out" && grep -q "size: \[$edge, $edge, $edge\]" "$out" ||
   { echo "grow_scene.sh: the embedded scene changed; update this script" >&2; exit 2; }
 if [ "$3" = --no-output ]; then
   ! grep -q "^output:" "$out" || { echo "grow_scene.sh: the embedded scene changed; update this script" >&2; exit 2; }

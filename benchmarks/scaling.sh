@@ -6,9 +6,9 @@
 # output, one thread. Each N runs --runs times, the sizes alternating so that the load of a shared
 # machine hits all alike; the median of each N's step-loop rates (demcheck run's own figure, which
 # leaves out the scene's build and the first list build) is reported with its cost in ns, its ratio
-# to the smallest N's rate, the least-squares slope of log(cost) against log(N), and max/min cost.
+# to the first size's rate, the least-squares slope of log(cost) against log(N), and max/min cost.
 #   benchmarks/scaling.sh [--sizes "1000 4000 ..."] [--steps S] [--runs R] [--json FILE]
-#     (defaults: 1000 4000 16000 64000 256000 1000000, 600 steps, 3 runs: about 2 min)
+#     (defaults: 1000 4000 16000 64000 256000 1000000, 600 steps, 3 runs: about 45 s)
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 BUILD="${DEMCHECK_BUILD_DIR:-$ROOT/build}"
@@ -32,6 +32,8 @@ read -r -a sizes <<<"$SIZES"
 for n in "${sizes[@]}"; do
   [[ "$n" =~ ^[1-9][0-9]*$ ]] || { echo "scaling.sh: a size must be a positive integer, not '$n'" >&2; exit 2; }
 done
+[ "$(printf '%s\n' "${sizes[@]}" | sort -u | wc -l)" -eq "${#sizes[@]}" ] ||
+  { echo "scaling.sh: each size once (a repeated size leaves the slope undefined)" >&2; exit 2; }
 if [ ! -x "$BUILD/demcheck" ]; then
   cmake -S "$ROOT" -B "$BUILD" -DCMAKE_BUILD_TYPE=Release >/dev/null
   cmake --build "$BUILD" --target demcheck -j "$(nproc 2>/dev/null || echo 2)" >/dev/null

@@ -201,7 +201,8 @@ RunResult run_scene(const Scene& sc, const RunOptions& opt) {
     if (frame) emit();
     res.steps = k;
     if (checkpoint_due) checkpoint();
-    if (g_signal.load() != 0) {
+    // (A signal during the last step lets the run end as it would have: nothing is left to resume.)
+    if (g_signal.load() != 0 && k < steps) {
       vv.complete_kick();
       if (want_frames && !frame) {
         contacts.clear();
