@@ -42,7 +42,8 @@ CLI::App* add_golden_command(CLI::App& app, GoldenCommand& c) {
   auto* g = app.add_subcommand("golden", "golden datasets per regime: list, check against the reference, regenerate");
   g->require_subcommand(1);
   g->add_option("--root", c.root, "folder holding the regimes (default: the source tree's golden/)");
-  g->add_option("--work", c.work, "where the runs' H5MD files go")->capture_default_str();
+  g->add_option("--work", c.work, "where the runs' H5MD files go while they are analysed")->capture_default_str();
+  g->add_flag("--keep-runs", c.keep_runs, "keep each run's H5MD file in --work (by default removed once analysed)");
   c.list = g->add_subcommand("list", "the regimes and their sizes");
   c.check = g->add_subcommand("check", "rerun each regime's size and compare with reference.json (exit 1 on a miss)");
   c.check->add_option("regimes", c.regimes, "regimes (default: all)");
@@ -72,13 +73,13 @@ int cmd_golden(GoldenCommand& c) {
   std::vector<std::string> regimes = c.regimes.empty() ? all_regimes(root) : c.regimes;
   if (regimes.empty()) throw std::invalid_argument("no regimes under " + root);
   if (*c.regen) {
-    for (const std::string& r : regimes) regen_golden(load_golden(root + "/" + r), c.size, c.work, say);
+    for (const std::string& r : regimes) regen_golden(load_golden(root + "/" + r), c.size, c.work, say, c.keep_runs);
     return 0;
   }
   bool all = true;
   nlohmann::json out = nlohmann::json::array();
   for (const std::string& r : regimes) {
-    const GoldenCheck k = check_golden(load_golden(root + "/" + r), c.size, c.work, say, c.seed);
+    const GoldenCheck k = check_golden(load_golden(root + "/" + r), c.size, c.work, say, c.seed, c.keep_runs);
     fmt::print("{:<12} {:>14} {:>14} {:>11} {:>11} {:>7}\n", "metric", "reference", "measured", "difference",
                "tolerance", "verdict");
     nlohmann::json rows = nlohmann::json::array();

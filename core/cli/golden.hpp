@@ -14,6 +14,7 @@ struct GoldenCommand {
   std::vector<std::string> regimes;
   std::string size = "ci", root, work = "out/golden", json;
   std::optional<std::uint64_t> seed;  // check: another sample than the size's first seed
+  bool keep_runs = false;             // keep each run's H5MD file in `work`
 };
 
 // `demcheck golden list | check [REGIME...] | regen REGIME`.

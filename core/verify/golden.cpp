@@ -105,7 +105,7 @@ std::map<std::string, double> golden_metrics(const AnalyzeResult& r) {
 
 std::map<std::string, double> run_golden(const GoldenRegime& g, const std::string& size, std::uint64_t seed,
                                          const std::string& work_dir, const std::function<void(const std::string&)>& log,
-                                         double* seconds) {
+                                         double* seconds, bool keep_runs) {
   const auto it = g.sizes.find(size);
   if (it == g.sizes.end()) throw std::invalid_argument(g.name + ": no size '" + size + "' in golden.yaml");
   Scene sc = load_scene_file(g.dir + "/" + it->second.scene);
@@ -128,11 +128,16 @@ std::map<std::string, double> run_golden(const GoldenRegime& g, const std::strin
   AnalyzeOptions o = g.analysis;
   o.inputs = {{out, ""}};
   complete_from_scene(o, sc);  // the drum, the fluid's viscosity, the buoyant gravity
-  return golden_metrics(analyze(o));
+  const std::map<std::string, double> m = golden_metrics(analyze(o));
+  if (!keep_runs) {
+    std::error_code ignored;  // (a file that is already gone is not an error)
+    std::filesystem::remove(out, ignored);
+  }
+  return m;
 }
 
 void regen_golden(const GoldenRegime& g, const std::string& size, const std::string& work_dir,
-                  const std::function<void(const std::string&)>& log) {
+                  const std::function<void(const std::string&)>& log, bool keep_runs) {
   const GoldenSize& gs = g.sizes.at(size);
   // A bad tolerances.yaml is found before the runs, not after them.
   if (std::filesystem::exists(g.dir + "/tolerances.yaml")) (void)read_tolerance_file(g.dir + "/tolerances.yaml");
@@ -140,7 +145,7 @@ void regen_golden(const GoldenRegime& g, const std::string& size, const std::str
   double seconds = 0;
   for (std::uint64_t seed : gs.seeds) {
     double s = 0;
-    for (const auto& [k, v] : run_golden(g, size, seed, work_dir, log, &s)) values[k].push_back(v);
+    for (const auto& [k, v] : run_golden(g, size, seed, work_dir, log, &s, keep_runs)) values[k].push_back(v);
     seconds += s;
   }
   const std::string ref_path = g.dir + "/reference.json";
@@ -209,7 +214,8 @@ GoldenCheck compare_golden(const GoldenRegime& g, const std::string& size, const
 }
 
 GoldenCheck check_golden(const GoldenRegime& g, const std::string& size, const std::string& work_dir,
-                         const std::function<void(const std::string&)>& log, std::optional<std::uint64_t> seed) {
+                         const std::function<void(const std::string&)>& log, std::optional<std::uint64_t> seed,
+                         bool keep_runs) {
   const auto it = g.sizes.find(size);
   if (it == g.sizes.end()) throw std::invalid_argument(g.name + ": no size '" + size + "' in golden.yaml");
   const GoldenSize& gs = it->second;
@@ -222,7 +228,7 @@ GoldenCheck check_golden(const GoldenRegime& g, const std::string& size, const s
   double seconds = 0;
   for (std::uint64_t s : seeds) {
     double one = 0;
-    for (const auto& [k, v] : run_golden(g, size, s, work_dir, log, &one)) {
+    for (const auto& [k, v] : run_golden(g, size, s, work_dir, log, &one, keep_runs)) {
       sum[k] += std::isnan(v) ? 0.0 : v;
       (std::isnan(v) ? undefined_in : defined_in)[k].push_back(s);
     }

@@ -64,13 +64,15 @@ struct GoldenCheck {
 GoldenRegime load_golden(const std::string& dir);
 // The numbers a run is reduced to (over the valid cells of the time-averaged fields).
 std::map<std::string, double> golden_metrics(const AnalyzeResult& r);
-// Runs one seed of a size (H5MD into work_dir) and reduces it; `log` gets progress lines.
+// Runs one seed of a size (H5MD into work_dir) and reduces it; `log` gets progress lines. The
+// trajectory is removed once analysed (a CI-size transport run writes about 0.6 GB of frames)
+// unless keep_runs.
 std::map<std::string, double> run_golden(const GoldenRegime& g, const std::string& size, std::uint64_t seed,
                                          const std::string& work_dir, const std::function<void(const std::string&)>& log,
-                                         double* seconds = nullptr);
+                                         double* seconds = nullptr, bool keep_runs = false);
 // Every seed of the size; rewrites reference.json and the size's section of tolerances.yaml.
 void regen_golden(const GoldenRegime& g, const std::string& size, const std::string& work_dir,
-                  const std::function<void(const std::string&)>& log);
+                  const std::function<void(const std::string&)>& log, bool keep_runs = false);
 // Metrics (of any run, from any code; or the mean of `samples` runs) against reference.json within
 // tolerances.yaml.
 GoldenCheck compare_golden(const GoldenRegime& g, const std::string& size, const std::map<std::string, double>& m,
@@ -79,6 +81,6 @@ GoldenCheck compare_golden(const GoldenRegime& g, const std::string& size, const
 // against reference.json within tolerances.yaml.
 GoldenCheck check_golden(const GoldenRegime& g, const std::string& size, const std::string& work_dir,
                          const std::function<void(const std::string&)>& log,
-                         std::optional<std::uint64_t> seed = std::nullopt);
+                         std::optional<std::uint64_t> seed = std::nullopt, bool keep_runs = false);
 
 }  // namespace demcheck

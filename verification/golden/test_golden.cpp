@@ -31,6 +31,10 @@ TEST(Golden, RegenThenCheckPassesAndATamperedReferenceFails) {
   const GoldenRegime g = load_golden(dir);
   regen_golden(g, "ci", work, nullptr);
   ASSERT_TRUE(fs::exists(dir + "/tolerances.yaml"));
+  // the runs' trajectories are gone once analysed (they are 10 a regime, up to 0.7 GB each)
+  std::size_t left = 0;
+  for (const auto& e : fs::directory_iterator(work)) left += e.path().extension() == ".h5" ? 1 : 0;
+  EXPECT_EQ(left, 0u) << "trajectories left in " << work;
   const GoldenCheck ok = check_golden(g, "ci", work, nullptr);
   EXPECT_TRUE(ok.pass());
   ASSERT_FALSE(ok.rows.empty());

@@ -34,7 +34,7 @@ TEST(Validate, LammpsExportPassesAndWrongUnitsFail) {
   // 60 grains for 5 time units scatter by about 0.25 about the law; the regime says so.
   const fs::path dir = test::tiny_regime(root, "law_max_scatter: 0.5\n");
   const std::string work = (root / "work").string();
-  regen_golden(load_golden(dir.string()), "ci", work, nullptr);
+  regen_golden(load_golden(dir.string()), "ci", work, nullptr, /*keep_runs=*/true);  // the test reads a run
 
   // The seed-5 run as another code would deliver it: LAMMPS dump custom + dump local.
   std::vector<Snapshot> frames = read_h5md(work + "/tiny-ci-seed5.h5");
