@@ -27,7 +27,11 @@ forces:
   - {gravity: [0.80902, -0.58779]}
   - {fluid: {density: 0.0005, viscosity: 0.0044710}}
 time: {dt_over_tc: 0.02, duration: 300}
-output: {every: 1.0, contacts: true}
+# Frames every 0.1, not 1.0: the contact stress of collisions lasts about t_c (0.031), so frames a
+# time unit apart sample it too sparsely for the momentum balance (seed 11, the same trajectory
+# analysed at both rates: -P_xz balance within 0.046 and P_zz within 0.045 of the buoyant weight
+# with frames every 1.0, 0.010 and 0.016 every 0.1; golden/README.md, "Sampling the contacts").
+output: {every: 0.1, contacts: true}
 # The paper's soft k = 5000 m g/d meets collisions at several sqrt(g d) here: a grain hitting the
 # glued base at 7 sqrt(g d) overlaps by 0.2 r (delta = v sqrt(m/k)), and seed 11 on a first base passed 0.2 r at
 # t = 85. The linear law's contact time does not depend on the overlap, so each contact stays

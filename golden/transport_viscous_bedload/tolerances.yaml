@@ -1,54 +1,54 @@
-# Tolerances of transport_viscous_bedload, per size; the ci section was written by `demcheck golden regen` on 2026-12-22T06:48:54Z. An entry with by_hand: true is kept by regen; write its reason.
+# Tolerances of transport_viscous_bedload, per size; the ci section was written by `demcheck golden regen` on 2026-12-22T10:17:15Z. An entry with by_hand: true is kept by regen; write its reason.
 ci:
   c_mu:
-    abs: 0.032378369673160413
+    abs: 0.028190588002797647
     rel: 0.01
-    reason: "prediction interval of one new sample from the 10 seeds 11-20: t = 6.59 (Student, 9 degrees of freedom, two-sided 0.0001) x sigma 0.00468 x sqrt(1 + 1/10) = 0.0324; at least 0.01 absolute and 0.01 of the reference. Another seed, compiler, machine or summation order is another sample of the same statistics"
+    reason: "prediction interval of one new sample from the 10 seeds 11-20: t = 6.59 (Student, 9 degrees of freedom, two-sided 0.0001) x sigma 0.00408 x sqrt(1 + 1/10) = 0.0282; at least 0.01 absolute and 0.01 of the reference. Another seed, compiler, machine or summation order is another sample of the same statistics"
   flux:
-    abs: 0.2356516536258397
+    abs: 0.23535668940847426
     rel: 0.01
-    reason: "prediction interval of one new sample from the 10 seeds 11-20: t = 6.59 (Student, 9 degrees of freedom, two-sided 0.0001) x sigma 0.0341 x sqrt(1 + 1/10) = 0.236; at least 0 absolute and 0.01 of the reference. Another seed, compiler, machine or summation order is another sample of the same statistics"
+    reason: "prediction interval of one new sample from the 10 seeds 11-20: t = 6.59 (Student, 9 degrees of freedom, two-sided 0.0001) x sigma 0.034 x sqrt(1 + 1/10) = 0.235; at least 0 absolute and 0.01 of the reference. Another seed, compiler, machine or summation order is another sample of the same statistics"
   i_mean:
-    abs: 0.14531022101751137
+    abs: 0.12881764587949165
     rel: 0.01
-    reason: "prediction interval of one new sample from the 10 seeds 11-20: t = 6.59 (Student, 9 degrees of freedom, two-sided 0.0001) x sigma 0.021 x sqrt(1 + 1/10) = 0.145; at least 0 absolute and 0.01 of the reference. Another seed, compiler, machine or summation order is another sample of the same statistics"
+    reason: "prediction interval of one new sample from the 10 seeds 11-20: t = 6.59 (Student, 9 degrees of freedom, two-sided 0.0001) x sigma 0.0186 x sqrt(1 + 1/10) = 0.129; at least 0 absolute and 0.01 of the reference. Another seed, compiler, machine or summation order is another sample of the same statistics"
   mu_mean:
-    abs: 0.045757957657175601
+    abs: 0.043207884396181916
     rel: 0.01
-    reason: "prediction interval of one new sample from the 10 seeds 11-20: t = 6.59 (Student, 9 degrees of freedom, two-sided 0.0001) x sigma 0.00662 x sqrt(1 + 1/10) = 0.0458; at least 0.005 absolute and 0.01 of the reference. Another seed, compiler, machine or summation order is another sample of the same statistics"
+    reason: "prediction interval of one new sample from the 10 seeds 11-20: t = 6.59 (Student, 9 degrees of freedom, two-sided 0.0001) x sigma 0.00625 x sqrt(1 + 1/10) = 0.0432; at least 0.005 absolute and 0.01 of the reference. Another seed, compiler, machine or summation order is another sample of the same statistics"
   mu_min:
-    abs: 0.12615773040821032
+    abs: 0.12134117503874996
     rel: 0.01
-    reason: "prediction interval of one new sample from the 10 seeds 11-20: t = 6.59 (Student, 9 degrees of freedom, two-sided 0.0001) x sigma 0.0182 x sqrt(1 + 1/10) = 0.126; at least 0 absolute and 0.01 of the reference. Another seed, compiler, machine or summation order is another sample of the same statistics"
+    reason: "prediction interval of one new sample from the 10 seeds 11-20: t = 6.59 (Student, 9 degrees of freedom, two-sided 0.0001) x sigma 0.0175 x sqrt(1 + 1/10) = 0.121; at least 0 absolute and 0.01 of the reference. Another seed, compiler, machine or summation order is another sample of the same statistics"
   n_closed:
-    abs: 3.5711553693298321
+    abs: 6.3549175547493997
     rel: 0.01
-    reason: "prediction interval of one new sample from the 10 seeds 11-20: t = 6.59 (Student, 9 degrees of freedom, two-sided 0.0001) x sigma 0.516 x sqrt(1 + 1/10) = 3.57; at least 2 absolute and 0.01 of the reference. Another seed, compiler, machine or summation order is another sample of the same statistics"
+    reason: "prediction interval of one new sample from the 10 seeds 11-20: t = 6.59 (Student, 9 degrees of freedom, two-sided 0.0001) x sigma 0.919 x sqrt(1 + 1/10) = 6.35; at least 2 absolute and 0.01 of the reference. Another seed, compiler, machine or summation order is another sample of the same statistics"
   n_valid:
     abs: 3.5711553693298321
     rel: 0.01
     reason: "prediction interval of one new sample from the 10 seeds 11-20: t = 6.59 (Student, 9 degrees of freedom, two-sided 0.0001) x sigma 0.516 x sqrt(1 + 1/10) = 3.57; at least 2 absolute and 0.01 of the reference. Another seed, compiler, machine or summation order is another sample of the same statistics"
   pe_mean:
-    abs: 0.14725479543976211
+    abs: 0.15207026163825513
     rel: 0.01
-    reason: "prediction interval of one new sample from the 10 seeds 11-20: t = 6.59 (Student, 9 degrees of freedom, two-sided 0.0001) x sigma 0.0213 x sqrt(1 + 1/10) = 0.147; at least 0 absolute and 0.01 of the reference. Another seed, compiler, machine or summation order is another sample of the same statistics"
+    reason: "prediction interval of one new sample from the 10 seeds 11-20: t = 6.59 (Student, 9 degrees of freedom, two-sided 0.0001) x sigma 0.022 x sqrt(1 + 1/10) = 0.152; at least 0 absolute and 0.01 of the reference. Another seed, compiler, machine or summation order is another sample of the same statistics"
   phi_mean:
-    abs: 0.014896250473957753
+    abs: 0.014869082267870004
     rel: 0.01
     reason: "prediction interval of one new sample from the 10 seeds 11-20: t = 6.59 (Student, 9 degrees of freedom, two-sided 0.0001) x sigma 0.00215 x sqrt(1 + 1/10) = 0.0149; at least 0.003 absolute and 0.01 of the reference. Another seed, compiler, machine or summation order is another sample of the same statistics"
   pzz_mean:
-    abs: 0.22051274266619089
+    abs: 0.1653918583237895
     rel: 0.01
-    reason: "prediction interval of one new sample from the 10 seeds 11-20: t = 6.59 (Student, 9 degrees of freedom, two-sided 0.0001) x sigma 0.0319 x sqrt(1 + 1/10) = 0.221; at least 0 absolute and 0.01 of the reference. Another seed, compiler, machine or summation order is another sample of the same statistics"
+    reason: "prediction interval of one new sample from the 10 seeds 11-20: t = 6.59 (Student, 9 degrees of freedom, two-sided 0.0001) x sigma 0.0239 x sqrt(1 + 1/10) = 0.165; at least 0 absolute and 0.01 of the reference. Another seed, compiler, machine or summation order is another sample of the same statistics"
   shear_balance_error:
-    abs: 0.085066597842007846
+    abs: 0.035419415461614513
     rel: 0.01
-    reason: "prediction interval of one new sample from the 10 seeds 11-20: t = 6.59 (Student, 9 degrees of freedom, two-sided 0.0001) x sigma 0.0123 x sqrt(1 + 1/10) = 0.0851; at least 0 absolute and 0.01 of the reference. Another seed, compiler, machine or summation order is another sample of the same statistics"
+    reason: "prediction interval of one new sample from the 10 seeds 11-20: t = 6.59 (Student, 9 degrees of freedom, two-sided 0.0001) x sigma 0.00512 x sqrt(1 + 1/10) = 0.0354; at least 0 absolute and 0.01 of the reference. Another seed, compiler, machine or summation order is another sample of the same statistics"
   vertical_balance_error:
-    abs: 0.078235863781520157
+    abs: 0.038042771365689503
     rel: 0.01
-    reason: "prediction interval of one new sample from the 10 seeds 11-20: t = 6.59 (Student, 9 degrees of freedom, two-sided 0.0001) x sigma 0.0113 x sqrt(1 + 1/10) = 0.0782; at least 0 absolute and 0.01 of the reference. Another seed, compiler, machine or summation order is another sample of the same statistics"
+    reason: "prediction interval of one new sample from the 10 seeds 11-20: t = 6.59 (Student, 9 degrees of freedom, two-sided 0.0001) x sigma 0.0055 x sqrt(1 + 1/10) = 0.038; at least 0 absolute and 0.01 of the reference. Another seed, compiler, machine or summation order is another sample of the same statistics"
   weight_balance_error:
-    abs: 0.14750449160418505
+    abs: 0.076979496365574121
     rel: 0.01
-    reason: "prediction interval of one new sample from the 10 seeds 11-20: t = 6.59 (Student, 9 degrees of freedom, two-sided 0.0001) x sigma 0.0213 x sqrt(1 + 1/10) = 0.148; at least 0 absolute and 0.01 of the reference. Another seed, compiler, machine or summation order is another sample of the same statistics"
+    reason: "prediction interval of one new sample from the 10 seeds 11-20: t = 6.59 (Student, 9 degrees of freedom, two-sided 0.0001) x sigma 0.0111 x sqrt(1 + 1/10) = 0.077; at least 0 absolute and 0.01 of the reference. Another seed, compiler, machine or summation order is another sample of the same statistics"
