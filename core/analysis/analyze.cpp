@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "core/analysis/analyze.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <fstream>
@@ -102,7 +103,36 @@ struct FrameRef {
   double time;
 };
 
+// The warning of sparse_contact_sampling_warning (analyze.hpp) for these frames: t_c = dt /
+// dt_over_tc from the producer's provenance (none without it), the gap the median of the selected
+// frames' spacing.
+std::string sparse_contact_sampling(const nlohmann::json& inputs, const std::vector<FrameRef>& refs) {
+  double tc = NAN;
+  for (const auto& in : inputs)
+    if (in.contains("provenance") && in["provenance"].contains("dt") && in["provenance"].contains("dt_over_tc")) {
+      const double dt = std::stod(in["provenance"]["dt"].get<std::string>());
+      const double ratio = std::stod(in["provenance"]["dt_over_tc"].get<std::string>());
+      if (dt > 0 && ratio > 0) tc = dt / ratio;
+      break;
+    }
+  std::vector<double> gaps;
+  for (std::size_t k = 1; k < refs.size(); ++k)
+    if (refs[k].source == refs[k - 1].source && refs[k].time > refs[k - 1].time) gaps.push_back(refs[k].time - refs[k - 1].time);
+  if (!(tc > 0) || gaps.empty()) return "";
+  std::nth_element(gaps.begin(), gaps.begin() + std::ptrdiff_t(gaps.size() / 2), gaps.end());
+  return sparse_contact_sampling_warning(gaps[gaps.size() / 2], tc);
+}
+
 }  // namespace
+
+std::string sparse_contact_sampling_warning(double frame_gap, double contact_time) {
+  constexpr double kSparse = 10;  // contact durations between frames
+  if (!(frame_gap > kSparse * contact_time) || !(contact_time > 0)) return "";
+  return fmt::format("the frames are {:.3g} apart, {:.0f} contact durations (t_c = {:.3g}): a frame sees an impact's "
+                     "or a collision's force only while it lasts, so the contact stress and the momentum balance "
+                     "carry that sampling; frames a few t_c apart remove it (golden/README.md, \"Sampling the contacts\")",
+                     frame_gap, frame_gap / contact_time, contact_time);
+}
 
 AnalyzeResult analyze(const AnalyzeOptions& opt) {
   const auto t0 = std::chrono::steady_clock::now();
@@ -288,6 +318,8 @@ AnalyzeResult analyze(const AnalyzeOptions& opt) {
     else
       res.warnings.push_back("the frames carry a fluid: its momentum-balance checks need layers (--axes z)");
   }
+  if (res.transport.present)
+    if (const std::string w = sparse_contact_sampling(res.inputs, refs); !w.empty()) res.warnings.push_back(w);
 
   res.frames = refs.size();
   res.t_first = refs.front().time;

@@ -95,6 +95,13 @@ void complete_from_scene(AnalyzeOptions& o, const Scene& sc);
 // Throws IoError for unreadable input and std::invalid_argument for options that do not fit it.
 AnalyzeResult analyze(const AnalyzeOptions& opt);
 
+// The warning an analysis with the momentum-balance checks gives when its frames lie more than 10
+// contact durations t_c apart ("" otherwise): a frame sees the force of an impact or a collision
+// only if it falls inside it, so the contact stress carries that sampling (golden/README.md,
+// "Sampling the contacts": frames 30 t_c apart left the CI viscous saltation's balance at 9 %,
+// 3 t_c apart at 1.4 %).
+std::string sparse_contact_sampling_warning(double frame_gap, double contact_time);
+
 // The summary.json object: inputs, grid, frames, timing, and the rheology summary.
 nlohmann::json summary_json(const AnalyzeResult& r, const AnalyzeOptions& opt);
 

@@ -96,10 +96,26 @@ TEST(Transport, ABedAtRestCarriesItsBuoyantWeightLayerByLayer) {
   EXPECT_LT(r.transport.weight_balance_error, 0.03);
   EXPECT_LT(r.transport.vertical_balance_error, 0.03);  // no drag at rest: the same balance
   EXPECT_NEAR(r.transport.flux, 0.0, 1e-2);
+  // frames every 1.0 are some 32 contact durations apart: the analysis says so
+  bool sparse = false;
+  for (const std::string& w : r.warnings) sparse = sparse || w.find("contact durations") != std::string::npos;
+  EXPECT_TRUE(sparse) << "no warning about frames far apart compared with t_c";
   // the test can fail: without buoyancy the grains would have to carry a weight 1/(1 - 1/s) = 1.6x larger
   AnalyzeOptions dry = o;
   dry.buoyant_gravity_z = -1.0;
   EXPECT_GT(analyze(dry).transport.weight_balance_error, 0.3);
+}
+
+// Frames more than 10 contact durations apart get the warning, with the ratio; closer ones, or an
+// unknown t_c, none.
+TEST(Transport, FramesFarApartComparedWithTheContactDurationAreWarnedOf) {
+  const std::string w = sparse_contact_sampling_warning(1.0, 0.0314);
+  EXPECT_NE(w.find("32 contact durations"), std::string::npos) << w;
+  EXPECT_EQ(sparse_contact_sampling_warning(0.1, 0.0314), "");
+  EXPECT_EQ(sparse_contact_sampling_warning(0.3125, 0.03125), "");  // exactly 10 t_c: not more than 10
+  EXPECT_NE(sparse_contact_sampling_warning(0.3126, 0.03125), "");
+  EXPECT_EQ(sparse_contact_sampling_warning(1.0, std::nan("")), "");
+  EXPECT_EQ(sparse_contact_sampling_warning(1.0, 0.0), "");
 }
 
 TEST(Transport, ABedAtRestOnASlopeInAirCarriesItsLoadAlongTheSlope) {
