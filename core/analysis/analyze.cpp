@@ -103,18 +103,22 @@ struct FrameRef {
   double time;
 };
 
+// A number the producer recorded in the first input's provenance (dt, dt_over_tc); NaN if none.
+double producer_value(const nlohmann::json& inputs, const char* key) {
+  for (const auto& in : inputs)
+    if (in.contains("provenance")) {
+      const auto& p = in["provenance"];
+      return p.contains(key) ? std::stod(p[key].get<std::string>()) : NAN;
+    }
+  return NAN;
+}
+
 // The warning of sparse_contact_sampling_warning (analyze.hpp) for these frames: t_c = dt /
 // dt_over_tc from the producer's provenance (none without it), the gap the median of the selected
 // frames' spacing.
 std::string sparse_contact_sampling(const nlohmann::json& inputs, const std::vector<FrameRef>& refs) {
-  double tc = NAN;
-  for (const auto& in : inputs)
-    if (in.contains("provenance") && in["provenance"].contains("dt") && in["provenance"].contains("dt_over_tc")) {
-      const double dt = std::stod(in["provenance"]["dt"].get<std::string>());
-      const double ratio = std::stod(in["provenance"]["dt_over_tc"].get<std::string>());
-      if (dt > 0 && ratio > 0) tc = dt / ratio;
-      break;
-    }
+  const double dt = producer_value(inputs, "dt"), ratio = producer_value(inputs, "dt_over_tc");
+  const double tc = dt > 0 && ratio > 0 ? dt / ratio : NAN;
   std::vector<double> gaps;
   for (std::size_t k = 1; k < refs.size(); ++k)
     if (refs[k].source == refs[k - 1].source && refs[k].time > refs[k - 1].time) gaps.push_back(refs[k].time - refs[k - 1].time);
@@ -361,13 +365,8 @@ nlohmann::json summary_json(const AnalyzeResult& r, const AnalyzeOptions& opt) {
   j["mu_vs_k_bins"] = r.mu_vs_k;
   j["analysis_wall_seconds"] = r.wall_seconds;
   // Error against run time: the run's own cost and step, where the producer recorded them.
-  for (const auto& in : r.inputs)
-    if (in.contains("provenance")) {
-      const auto& p = in["provenance"];
-      for (const char* k : {"dt", "dt_over_tc"})
-        if (p.contains(k)) j["run"][k] = std::stod(p[k].get<std::string>());
-      break;
-    }
+  for (const char* k : {"dt", "dt_over_tc"})
+    if (const double v = producer_value(r.inputs, k); !std::isnan(v)) j["run"][k] = v;
   if (r.drum && opt.drum) j["drum"] = drum_json(*r.drum, *opt.drum);
   if (r.transport.present) j["transport"] = transport_json(r.transport);
   j["phi_drift"] = std::isfinite(r.phi_drift) ? nlohmann::json(r.phi_drift) : nlohmann::json(nullptr);
