@@ -195,10 +195,13 @@ AnalyzeResult analyze(const AnalyzeOptions& opt) {
   cgo.particle_density = opt.particle_density;
   cgo.diameter = opt.diameter;
   cgo.include_fixed = opt.include_fixed;
+  cgo.use_profile = !opt.frame_contacts;
   const std::size_t nblocks = std::max<std::size_t>(1, std::min(opt.blocks, refs.size()));
   std::vector<CoarseGrainer> blocks(nblocks, CoarseGrainer(cgo));
 
-  bool warned_mass = false, any_contacts = false;
+  bool warned_mass = false, any_contacts = false, unused_profile = false;
+  double outside = 0, samples = 0;
+  const CoarseGrainer probe(cgo);
   TransportAccumulator transport;
   for (std::size_t k = 0; k < refs.size(); ++k) {
     Snapshot s = k == 0 ? first : sources[refs[k].source]->read(refs[k].frame);
@@ -220,12 +223,27 @@ AnalyzeResult analyze(const AnalyzeOptions& opt) {
         res.warnings.push_back(fmt::format("the input has no masses: using rho_p = {} times the sphere volume", rho_p));
       warned_mass = true;
     }
-    any_contacts = any_contacts || !s.contacts.empty();
+    any_contacts = any_contacts || !s.contacts.empty() || s.contact_stress.samples > 0;
+    if (probe.uses_profile(s)) {
+      ++res.sampled_frames;
+      samples += double(s.contact_stress.samples);
+      outside = std::max(outside, s.contact_stress.outside);
+    } else if (!opt.frame_contacts && s.contact_stress.samples > 0) {
+      unused_profile = true;
+    }
     blocks[k * nblocks / refs.size()].add(s);
     transport.add(s);
     if (opt.on_frame) opt.on_frame(s);
     if (opt.progress) opt.progress(k + 1, refs.size());
   }
+  if (res.sampled_frames > 0) res.samples_per_frame = samples / double(res.sampled_frames);
+  if (unused_profile)
+    res.warnings.push_back("the frames carry a contact stress profile sampled along z, which a grid with an x or y "
+                           "axis cannot use: P^c comes from the frames' contact lists");
+  if (outside > 0)
+    res.warnings.push_back(fmt::format("up to {:.3g} contacts a sample lay partly above the sampled profile (the "
+                                       "box's z edge): their contact stress is left out",
+                                       outside));
   if (!any_contacts)
     res.warnings.push_back("no frame carries contacts: the contact stress is zero and mu undefined "
                            "(H5MD: output.contacts; LAMMPS: give the dump local file)");
@@ -322,7 +340,7 @@ AnalyzeResult analyze(const AnalyzeOptions& opt) {
     else
       res.warnings.push_back("the frames carry a fluid: its momentum-balance checks need layers (--axes z)");
   }
-  if (res.transport.present)
+  if (res.transport.present && res.sampled_frames < refs.size())
     if (const std::string w = sparse_contact_sampling(res.inputs, refs); !w.empty()) res.warnings.push_back(w);
 
   res.frames = refs.size();
@@ -369,6 +387,9 @@ nlohmann::json summary_json(const AnalyzeResult& r, const AnalyzeOptions& opt) {
     if (const double v = producer_value(r.inputs, k); !std::isnan(v)) j["run"][k] = v;
   if (r.drum && opt.drum) j["drum"] = drum_json(*r.drum, *opt.drum);
   if (r.transport.present) j["transport"] = transport_json(r.transport);
+  j["contact_stress"] = {{"source", r.sampled_frames == r.frames ? "sampled" : r.sampled_frames > 0 ? "mixed" : "frames"},
+                         {"frames_sampled", r.sampled_frames},
+                         {"samples_per_frame", r.samples_per_frame}};
   j["phi_drift"] = std::isfinite(r.phi_drift) ? nlohmann::json(r.phi_drift) : nlohmann::json(nullptr);
   j["warnings"] = r.warnings;
   return j;

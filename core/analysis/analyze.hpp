@@ -48,6 +48,9 @@ struct AnalyzeOptions {
   double particle_density = 0.0;         // rho_p; 0: from the masses
   double diameter = 0.0;                 // d; 0: mean grain diameter
   bool include_fixed = true;
+  // P^c from the frames' contact lists even where they carry a contact stress profile sampled in
+  // the run (coarse_grain.hpp): the instantaneous stress of each frame, for comparisons.
+  bool frame_contacts = false;
   RheologyOptions rheology;
   BootstrapOptions bootstrap;
   YieldOptions yield;
@@ -86,6 +89,9 @@ struct AnalyzeResult {
   // Bulk phi of the second half of the time blocks minus the first (NaN: fewer than 4 blocks);
   // a warning when it is above 0.005 and 4 standard errors.
   double phi_drift = std::numeric_limits<double>::quiet_NaN();
+  // Frames whose contact stress came from the profile sampled in the run, and its samples per frame.
+  std::size_t sampled_frames = 0;
+  double samples_per_frame = 0;
 };
 
 // What an analysis takes from the scene of the run it analyses: the drum (with drum_from_scene), the

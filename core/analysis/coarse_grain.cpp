@@ -93,6 +93,11 @@ void CoarseGrainer::add(const Snapshot& s) {
     add_grain(x[i], v[i], s.mass[i], vol, fixed, s);
   }
 
+  if (uses_profile(s)) {
+    add_profile(s.contact_stress, s);
+    ++frames_;
+    return;
+  }
   std::unordered_map<std::int64_t, std::size_t> index;
   index.reserve(s.size());
   for (std::size_t i = 0; i < s.size(); ++i) index.emplace(s.id[i], i);
@@ -244,6 +249,39 @@ void CoarseGrainer::add_contact(const Vec3& xi, const Vec3& branch, const Vec3& 
   }
 }
 
+bool CoarseGrainer::uses_profile(const Snapshot& s) const {
+  return opt_.use_profile && !s.contact_stress.empty() && s.contact_stress.samples > 0 && !opt_.grid.gridded[0] &&
+         !opt_.grid.gridded[1];
+}
+
+void CoarseGrainer::add_profile(const StressProfile& p, const Snapshot& s) {
+  const GridSpec& g = opt_.grid;
+  const double inv_area = 1.0 / (s.box.length.x() * s.box.length.y());
+  const double lz = s.box.length.z();
+  for (std::size_t k = 0; k < p.value.size(); ++k) {
+    const Mat3& t = p.value[k];
+    if ((t.array() == 0.0).all()) continue;
+    const double z0 = p.lo + double(k) * p.bin, z1 = z0 + p.bin;
+    if (!g.gridded[2]) {
+      cells_[0].pc.noalias() += (inv_area / lz) * t;
+      continue;
+    }
+    const double cut = kernel_[2].support();
+    const Images iz = images(s.box.periodic[2], z0, z1, g.lo.z(), g.hi.z(), cut, lz);
+    for (int kz = iz.k0; kz <= iz.k1; ++kz) {
+      const double a = z0 + kz * lz, b = z1 + kz * lz;
+      const int c0 = std::max(0, g.cell_of(2, a - cut)), c1 = std::min(g.cells[2] - 1, g.cell_of(2, b + cut));
+      for (int c = c0; c <= c1; ++c) {
+        // The mean cell weight over the bin: a segment [a, b] in the closed form.
+        const double w = kernel_[2].segment_weight(g.edge(2, c), g.upper(2, c), b, p.bin);
+        if (w > 0) cells_[g.index(0, 0, c)].pc.noalias() += (w * inv_area) * t;
+      }
+    }
+  }
+  profile_frames_ += 1;
+  profile_samples_ += double(p.samples);
+}
+
 void CoarseGrainer::merge(const CoarseGrainer& o, double weight) {
   if (o.cells_.size() != cells_.size()) throw std::invalid_argument("coarse-graining: merging different grids");
   if (dimension_ == 0) dimension_ = o.dimension_;
@@ -259,6 +297,8 @@ void CoarseGrainer::merge(const CoarseGrainer& o, double weight) {
     c.fixed_mass += weight * d.fixed_mass;
   }
   frames_ += weight * o.frames_;
+  profile_frames_ += weight * o.profile_frames_;
+  profile_samples_ += weight * o.profile_samples_;
   if (o.frames_ > 0) {
     box_lo_ = o.box_lo_;
     box_length_ = o.box_length_;

@@ -16,6 +16,11 @@
 // sum w - tr(A^-1 Q) (A, Q: the fit's normal matrix with weights w and w^2), the weighted analogue
 // of Bessel's correction, so that T is unbiased even when few grains sit inside the kernel.
 //
+// A frame that carries a contact stress profile sampled in the run (core/system/stress_sampler.hpp)
+// takes P^c from it on a grid along z alone: the same line integral, averaged over every sampled
+// step since the last frame, each bin's tensor spread uniformly over its height (exact for the
+// bins a segment spans whole; a segment's two end bins place its ends to within one bin).
+//
 // Periodic axes wrap the kernel; under Lees-Edwards the image above z is shifted by the offset in x
 // and moves with +le_velocity in x. In 2D (motion in x-z) densities are per unit volume of the slab
 // of thickness box y edge, and phi is 2/3 of the area fraction (the paper's convention).
@@ -33,6 +38,9 @@ struct CoarseGrainOptions {
   double particle_density = 0.0;  // rho_p; 0: total mass / total sphere volume of the free grains
   double diameter = 0.0;          // d; 0: mean diameter of the free grains
   bool include_fixed = true;      // fixed (glued) grains count in rho, phi and P^k
+  // A frame with a contact stress profile sampled in the run (Snapshot::contact_stress) gives P^c
+  // from it instead of its contact list, when the grid has no x or y axis (the profile is along z).
+  bool use_profile = true;
 };
 
 class CoarseGrainer {
@@ -48,6 +56,11 @@ class CoarseGrainer {
 
   Fields fields() const;          // the time average over every frame added
   double frames() const { return frames_; }
+  // Frames whose P^c came from their sampled profile, and the samples those profiles averaged.
+  double profile_frames() const { return profile_frames_; }
+  double profile_samples() const { return profile_samples_; }
+  // Whether a frame of this grid would take its P^c from its profile.
+  bool uses_profile(const Snapshot& s) const;
 
  private:
   struct Cell {
@@ -62,11 +75,14 @@ class CoarseGrainer {
 
   void add_grain(const Vec3& x, const Vec3& v, double mass, double volume, bool fixed, const Snapshot& s);
   void add_contact(const Vec3& xi, const Vec3& branch, const Vec3& force, const Snapshot& s);
+  // The sampled profile's bins, each a uniform density of its tensor over its height.
+  void add_profile(const StressProfile& p, const Snapshot& s);
 
   CoarseGrainOptions opt_;
   AxisKernel kernel_[3];
   std::vector<Cell> cells_;
   double frames_ = 0;  // frames added, counted with the merge weights
+  double profile_frames_ = 0, profile_samples_ = 0;
   int dimension_ = 0;
   double mass_sum_ = 0.0, sphere_volume_sum_ = 0.0, diameter_sum_ = 0.0;
   double free_count_ = 0;

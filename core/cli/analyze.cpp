@@ -40,6 +40,9 @@ CLI::App* add_analyze_command(CLI::App& app, AnalyzeCommand& c) {
   a->add_option("--from", o.t_from, "first time to average (skip the transient)");
   a->add_option("--to", o.t_to, "last time to average");
   a->add_option("--every", o.every, "use every n-th selected frame")->capture_default_str()->check(CLI::PositiveNumber);
+  a->add_flag("--frame-contacts", o.frame_contacts,
+              "P^c from each frame's contact list even where the run sampled the contact stress between frames "
+              "(output.contact_stress)");
   a->add_option("--blocks", o.blocks, "time blocks for the bootstrap interval of c_mu")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);

@@ -18,6 +18,7 @@
 #include "core/io/lammps_dump.hpp"
 #include "core/io/xdmf.hpp"
 #include "core/system/snapshot.hpp"
+#include "core/system/stress_sampler.hpp"
 #include "core/util/provenance.hpp"
 
 namespace demcheck {
@@ -74,6 +75,16 @@ void check_inside(const System& s, std::size_t i) {
   }
 }
 
+// output.contact_stress's bin: as given, else a twentieth of the free grains' mean diameter.
+double stress_bin(const Scene& sc, const System& s) {
+  if (sc.contact_stress_bin > 0) return sc.contact_stress_bin;
+  double sum = 0;
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < s.particles.size(); ++i)
+    if (s.particles.is_free(i)) sum += 2.0 * s.particles.radius[i], ++n;
+  return n > 0 ? 0.05 * sum / double(n) : 0.05;
+}
+
 }  // namespace
 
 void check_stability(const System& s, double max_overlap_fraction, double vmax, const TimestepInfo& info) {
@@ -120,6 +131,18 @@ RunResult run_scene(const Scene& sc, const RunOptions& opt) {
     *opt.log << fmt::format(", dt*omega_max = {:.3g} (limit {})\n", s.dt * ti.omega_max, kStabilityLimit);
   }
 
+  // The contact stress sampled every `sample_every` steps, a 1/samples_per_tc fraction of t_c.
+  std::unique_ptr<StressSampler> sampler;
+  std::int64_t sample_every = 0;
+  if (sc.contact_stress) {
+    sampler = std::make_unique<StressSampler>(s, stress_bin(sc, s));
+    sample_every = std::max<std::int64_t>(
+        1, static_cast<std::int64_t>(std::floor(1.0 / (sc.contact_stress_samples_per_tc * ti.dt_over_tc()))));
+    if (opt.log)
+      *opt.log << fmt::format("contact stress sampled every {} steps ({:.3g} t_c) in {} bins of {:.4g} along z\n",
+                              sample_every, double(sample_every) * ti.dt_over_tc(), sampler->bins(), sampler->bin());
+  }
+
   // A resumed run is restored before any output file is opened: a checkpoint that does not fit,
   // or one already at the run's end, then leaves an existing output as it was.
   VelocityVerlet vv(s);
@@ -132,6 +155,10 @@ RunResult run_scene(const Scene& sc, const RunOptions& opt) {
       throw SceneError(fmt::format("{}: the checkpoint is at step {} (t = {:.6g}) and this run ends at step {}: "
                                    "nothing is left to run (the steps count from the scene's start; ask for more)",
                                    opt.resume_from, s.step, s.time, steps));
+    if (sampler) {
+      const std::vector<double> state = checkpoint_sampler_state(opt.resume_from);
+      if (!state.empty()) sampler->restore(state);
+    }
     if (opt.log) *opt.log << fmt::format("resumed from {} at step {}, t = {:.6g}\n", opt.resume_from, s.step, s.time);
   }
   const std::string out = opt.output_file.empty() ? sc.output_file : opt.output_file;
@@ -148,6 +175,7 @@ RunResult run_scene(const Scene& sc, const RunOptions& opt) {
     meta.provenance["dt_over_tc"] = fmt::format("{:.17g}", ti.dt_over_tc());
     meta.dimension = sc.dimension;
     meta.write_contacts = sc.output_contacts;
+    if (sampler) meta.provenance["contact_stress_sample_every"] = std::to_string(sample_every);
     meta.creator_version = provenance().at("version");
     h5 = std::make_unique<H5mdWriter>(out, meta);
   }
@@ -157,23 +185,29 @@ RunResult run_scene(const Scene& sc, const RunOptions& opt) {
   std::vector<SnapshotContact> contacts;
   auto emit = [&]() {
     // The frame borrows the particle arrays (no copy); the contacts are this step's, collected for it.
-    with_snapshot(s, std::move(contacts), [&](const Snapshot& snap) {
-      if (h5) h5->append(snap);
-      if (dump) dump->append(snap);
-      if (opt.on_frame) opt.on_frame(snap);
-    });
+    with_snapshot(
+        s, std::move(contacts),
+        [&](const Snapshot& snap) {
+          if (h5) h5->append(snap);
+          if (dump) dump->append(snap);
+          if (opt.on_frame) opt.on_frame(snap);
+        },
+        sampler ? sampler->take() : StressProfile{});
     contacts.clear();
     ++res.frames;
   };
   const bool want_frames = h5 || dump || opt.on_frame;
 
+  if (!want_frames) sampler.reset();  // nothing would read it
   contacts.clear();
   if (opt.resume_from.empty()) {
     vv.setup(want_frames ? &contacts : nullptr);
+    if (sampler) sampler->add(s, contacts);  // step 0, the first frame's one sample
     if (want_frames) emit();
   }
   auto checkpoint = [&]() {
-    if (!opt.checkpoint_file.empty()) write_checkpoint(opt.checkpoint_file, sc.text, s);
+    if (!opt.checkpoint_file.empty())
+      write_checkpoint(opt.checkpoint_file, sc.text, s, sampler ? sampler->state() : std::vector<double>{});
   };
   const double vmax = speed_limit(sc, s);
   check_stability(s, sc.max_overlap_fraction, vmax, ti);
@@ -190,11 +224,13 @@ RunResult run_scene(const Scene& sc, const RunOptions& opt) {
   res.steps = s.step;
   for (std::int64_t k = s.step + 1; k <= steps; ++k) {
     const bool frame = want_frames && (k % every == 0 || k == steps);
+    const bool sample = sampler && k % sample_every == 0;
     const bool checkpoint_due = opt.checkpoint_every > 0 && k % opt.checkpoint_every == 0 && k != steps;
     // A step whose state nothing reads leaves its second half kick to the next step's first pass.
     const bool observed = frame || k % sc.check_every == 0 || checkpoint_due || k == steps;
     contacts.clear();
-    vv.step(frame ? &contacts : nullptr, !observed);
+    vv.step(frame || sample ? &contacts : nullptr, !observed);
+    if (sample) sampler->add(s, contacts);
     if (observed) check_stability(s, sc.max_overlap_fraction, vmax, ti);
     else check_overlap(s, sc.max_overlap_fraction, ti);  // O(1): the force pass tracked the deepest contact
     watch_deepest();

@@ -39,7 +39,8 @@ std::vector<Vec3> get_vecs(hid_t loc, const std::string& name, std::size_t expec
 
 }  // namespace
 
-void write_checkpoint(const std::string& path, const std::string& scene_text, const System& s) {
+void write_checkpoint(const std::string& path, const std::string& scene_text, const System& s,
+                      const std::vector<double>& sampler) {
   const std::string tmp = path + ".part";
   {
     h5::File file = h5::create_file(tmp);
@@ -83,6 +84,7 @@ void write_checkpoint(const std::string& path, const std::string& scene_text, co
     put(r, "wall_history", wh);
     for (const auto& t : s.terms)
       if (const std::vector<double> st = t->state(); !st.empty()) put(r, "term_" + t->name(), st);
+    if (!sampler.empty()) put(r, "contact_stress_sums", sampler);
   }
   if (std::rename(tmp.c_str(), path.c_str()) != 0) throw IoError(path + ": cannot rename the checkpoint into place");
 }
@@ -92,6 +94,12 @@ std::string checkpoint_scene_text(const std::string& path) {
   if (!h5::has_attribute(file.id(), "demcheck_checkpoint_version"))
     throw IoError(path + ": not a demcheck checkpoint (no demcheck_checkpoint_version attribute)");
   return h5::read_string_dataset(file.id(), "scene");
+}
+
+std::vector<double> checkpoint_sampler_state(const std::string& path) {
+  h5::File file = h5::open_file(path);
+  if (!h5::exists(file.id(), "contact_stress_sums")) return {};
+  return h5::read_array(file.id(), "contact_stress_sums");
 }
 
 void restore_checkpoint(const std::string& path, System& s) {

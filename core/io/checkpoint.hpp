@@ -9,14 +9,19 @@
 // histories; the wall tangential histories. HDF5, written to a temporary name and renamed.
 #pragma once
 #include <string>
+#include <vector>
 
 #include "core/system/system.hpp"
 
 namespace demcheck {
 
-void write_checkpoint(const std::string& path, const std::string& scene_text, const System& s);
+// `sampler`: the run's contact stress sums since its last frame (StressSampler::state; empty: none).
+void write_checkpoint(const std::string& path, const std::string& scene_text, const System& s,
+                      const std::vector<double>& sampler = {});
 // The scene text a checkpoint was written with (to rebuild the static part). Throws IoError.
 std::string checkpoint_scene_text(const std::string& path);
+// The contact stress sums write_checkpoint stored (empty when it stored none). Throws IoError.
+std::vector<double> checkpoint_sampler_state(const std::string& path);
 // Overwrites the dynamic state of `s` (built from the checkpoint's scene) with the checkpoint's.
 // Throws IoError when the file does not match the system (particle, group or wall counts).
 void restore_checkpoint(const std::string& path, System& s);

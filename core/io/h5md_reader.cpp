@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "core/io/h5md_reader.hpp"
 
+#include <cmath>
+
 namespace demcheck {
 namespace {
 
@@ -83,6 +85,24 @@ H5mdReader::H5mdReader(const std::string& path) : path_(path) {
     expect_shape(p_.fluid_u, path + ":/observables/fluid/velocity/value", frames_, {k});
     p_.fluid_stress = h5::open_dataset(f, "/observables/fluid/stress/value");
     expect_shape(p_.fluid_stress, path + ":/observables/fluid/stress/value", frames_, {k - 1});
+  }
+  if (h5::exists(f, "/observables/contact_stress/tensor/value")) {
+    const std::string at = path + ":/observables/contact_stress/";
+    const std::vector<double> grid = h5::read_array(f, "/observables/contact_stress/grid");
+    if (grid.size() != 2 || !(grid[1] > 0) || !std::isfinite(grid[0]))
+      throw IoError(at + "grid: expected [lo, bin] with bin > 0");
+    stress_lo_ = grid[0];
+    stress_bin_ = grid[1];
+    p_.stress_tensor = h5::open_dataset(f, "/observables/contact_stress/tensor/value");
+    const std::vector<hsize_t> dims = h5::shape(p_.stress_tensor);
+    if (dims.size() != 4 || dims[1] == 0)
+      throw IoError(at + "tensor/value: expected [frames][bins][3][3], found " + dims_text(dims));
+    stress_bins_ = dims[1];
+    expect_shape(p_.stress_tensor, at + "tensor/value", frames_, {stress_bins_, 3, 3});
+    p_.stress_samples = h5::open_dataset(f, "/observables/contact_stress/samples/value");
+    expect_shape(p_.stress_samples, at + "samples/value", frames_, {});
+    p_.stress_outside = h5::open_dataset(f, "/observables/contact_stress/outside/value");
+    expect_shape(p_.stress_outside, at + "outside/value", frames_, {});
   }
 
   h5::Group box = h5::open_group(f, kAll + "box");
@@ -171,6 +191,22 @@ Snapshot H5mdReader::read(std::size_t k) const {
     s.fluid.stress.resize(fluid_z_.size() - 1);
     h5::read_rows(p_.fluid_u, k, 1, s.fluid.u.data());
     h5::read_rows(p_.fluid_stress, k, 1, s.fluid.stress.data());
+  }
+  if (p_.stress_tensor) {
+    StressProfile& cs = s.contact_stress;
+    cs.lo = stress_lo_;
+    cs.bin = stress_bin_;
+    std::vector<double> rows(9 * stress_bins_);
+    h5::read_rows(p_.stress_tensor, k, 1, rows.data());
+    cs.value.resize(stress_bins_);
+    for (std::size_t b = 0; b < stress_bins_; ++b)
+      for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c) cs.value[b](r, c) = rows[9 * b + 3 * r + c];
+    h5::read_rows(p_.stress_samples, k, 1, &cs.samples);
+    h5::read_rows(p_.stress_outside, k, 1, &cs.outside);
+    if (cs.samples < 0)
+      throw IoError(path_ + ":/observables/contact_stress/samples/value: frame " + std::to_string(k) +
+                    " has a negative sample count");
   }
   s.radius.assign(n, 0.0);
   s.mass.assign(n, 0.0);

@@ -48,7 +48,10 @@ class H5mdReader {
     h5::Dataset step, time, position, velocity, omega, radius, mass, id, fixed, fluid_force;
     h5::Dataset edges, offset, le_offset, le_velocity;
     h5::Dataset fluid_u, fluid_stress;  // /observables/fluid (optional)
+    h5::Dataset stress_tensor, stress_samples, stress_outside;  // /observables/contact_stress (optional)
   } p_;
+  double stress_lo_ = 0.0, stress_bin_ = 0.0;
+  std::size_t stress_bins_ = 0;
   std::vector<double> fluid_z_;
   double fluid_top_stress_ = 0.0;
   struct Contacts {

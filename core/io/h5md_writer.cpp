@@ -102,17 +102,21 @@ void H5mdWriter::validate(const Snapshot& s) const {
                                                                  s.fluid.stress.size() + 1 != fluid_nodes_)))
     throw IoError(path_ + ":/observables/fluid: " + frame + "a fluid profile of " + std::to_string(s.fluid.z.size()) +
                   " nodes, the first frame had " + std::to_string(fluid_nodes_));
+  if (s.contact_stress.value.size() != stress_bins_)
+    throw IoError(path_ + ":/observables/contact_stress: " + frame + "a profile of " +
+                  std::to_string(s.contact_stress.value.size()) + " bins, the first frame had " +
+                  std::to_string(stress_bins_));
   for (int a = 0; a < 3; ++a)
     if (s.box.periodic[a] != periodic_[a])
       throw IoError(at + "/box@boundary: " + frame + "periodicity differs from the first frame's");
 }
 
 h5::Dataset H5mdWriter::element(hid_t parent, const std::string& name, h5::Type type,
-                                const std::vector<hsize_t>& inner) {
+                                const std::vector<hsize_t>& inner, bool compress) {
   h5::Group g = h5::create_group(parent, name);
   h5::hard_link(file_.id(), "/particles/all/position/step", g.id(), "step");
   h5::hard_link(file_.id(), "/particles/all/position/time", g.id(), "time");
-  return h5::create_extensible(g.id(), "value", type, inner);
+  return h5::create_extensible(g.id(), "value", type, inner, compress);
 }
 
 void H5mdWriter::create_elements(const Snapshot& s) {
@@ -150,6 +154,17 @@ void H5mdWriter::create_elements(const Snapshot& s) {
     h5::write_array(fl.id(), "top_stress", {1}, &s.fluid.top_stress);
     p_.fluid_u = element(fl.id(), "velocity", h5::Type::Float64, {hsize_t(fluid_nodes_)});
     p_.fluid_stress = element(fl.id(), "stress", h5::Type::Float64, {hsize_t(fluid_nodes_ - 1)});
+  }
+  stress_bins_ = s.contact_stress.value.size();
+  if (stress_bins_ > 0) {
+    static_assert(sizeof(Mat3) == 9 * sizeof(double), "Mat3 arrays are written as contiguous doubles");
+    h5::Group obs = h5::open_group(file_.id(), "/observables");
+    h5::Group cs = h5::create_group(obs.id(), "contact_stress");
+    const double grid[2] = {s.contact_stress.lo, s.contact_stress.bin};
+    h5::write_array(cs.id(), "grid", {2}, grid);
+    p_.stress_value = element(cs.id(), "tensor", h5::Type::Float64, {hsize_t(stress_bins_), 3, 3}, true);
+    p_.stress_samples = element(cs.id(), "samples", h5::Type::Int64);
+    p_.stress_outside = element(cs.id(), "outside", h5::Type::Float64);
   }
   started_ = true;
 }
@@ -196,6 +211,16 @@ void H5mdWriter::append(const Snapshot& s) {
   if (fluid_nodes_ > 0) {
     h5::append_rows(p_.fluid_u, s.fluid.u.data(), 1);
     h5::append_rows(p_.fluid_stress, s.fluid.stress.data(), 1);
+  }
+  if (stress_bins_ > 0) {
+    // Eigen's matrices are column-major: written transposed, so that value[t][k][a][b] = P_ab.
+    std::vector<double> rows(9 * stress_bins_);
+    for (std::size_t k = 0; k < stress_bins_; ++k)
+      for (int a = 0; a < 3; ++a)
+        for (int b = 0; b < 3; ++b) rows[9 * k + 3 * a + b] = s.contact_stress.value[k](a, b);
+    h5::append_rows(p_.stress_value, rows.data(), 1);
+    h5::append_rows(p_.stress_samples, &s.contact_stress.samples, 1);
+    h5::append_rows(p_.stress_outside, &s.contact_stress.outside, 1);
   }
   if (write_contacts_) append_contacts(s);
   h5::append_rows(p_.time, &s.time, 1);

@@ -18,6 +18,10 @@
 //   /observables/fluid         (only when the first frame has a fluid profile, Snapshot::fluid)
 //       z double[K] (the grid), top_stress double[1];
 //       velocity {step, time (links), value double[T][K]}, stress {step, time, value double[T][K-1]}
+//   /observables/contact_stress (only when the first frame has one, Snapshot::contact_stress)
+//       grid double[2] = [lo, bin] (bin k spans [lo + k bin, lo + (k + 1) bin]);
+//       tensor {step, time (links), value double[T][B][3][3]} (shuffled and deflated: zero above
+//       the flow), samples {.., value int64[T]}, outside {.., value double[T]}
 //   /parameters                scene = the scene text; @dimension; @units; provenance/@<key>
 //
 // Each append writes the values first and position/step last, then flushes the file, so a run
@@ -64,7 +68,7 @@ class H5mdWriter {
   void validate(const Snapshot& s) const;
   void create_elements(const Snapshot& s);
   h5::Dataset element(hid_t parent, const std::string& name, h5::Type type,
-                      const std::vector<hsize_t>& inner = {});
+                      const std::vector<hsize_t>& inner = {}, bool compress = false);
   void append_contacts(const Snapshot& s);
 
   std::string path_;
@@ -75,12 +79,14 @@ class H5mdWriter {
   std::int64_t contact_rows_ = 0;
   bool started_ = false, fluid_ = false;
   std::size_t fluid_nodes_ = 0;  // 0: no fluid profile
+  std::size_t stress_bins_ = 0;  // 0: no contact stress profile
   bool periodic_[3] = {false, false, false};
 
   struct Particles {
     h5::Dataset step, time, position, velocity, omega, radius, mass, id, fixed, fluid_force;
     h5::Dataset edges, offset, le_offset, le_velocity;
     h5::Dataset fluid_u, fluid_stress;
+    h5::Dataset stress_value, stress_samples, stress_outside;  // /observables/contact_stress
   } p_;
   struct Contacts {
     h5::Dataset i, j, force, branch, overlap, offset, step, time;

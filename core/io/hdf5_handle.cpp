@@ -202,7 +202,8 @@ void hard_link(hid_t src_loc, const std::string& src_path, hid_t dst_loc, const 
     fail(where(dst_loc, dst_name), "cannot hard-link to " + where(src_loc, src_path));
 }
 
-Dataset create_extensible(hid_t loc, const std::string& name, Type type, const std::vector<hsize_t>& inner) {
+Dataset create_extensible(hid_t loc, const std::string& name, Type type, const std::vector<hsize_t>& inner,
+                          bool compress) {
   std::vector<hsize_t> dims{0}, maxdims{H5S_UNLIMITED}, chunk{1};
   hsize_t row_bytes = 8;
   for (hsize_t d : inner) {
@@ -223,6 +224,7 @@ Dataset create_extensible(hid_t loc, const std::string& name, Type type, const s
   PropList dcpl = track_times_off(H5P_DATASET_CREATE);
   // Fletcher-32 checksums per chunk: a damaged chunk is an error on reading, not silent garbage.
   if (!space || !dcpl || H5Pset_chunk(dcpl.id(), static_cast<int>(chunk.size()), chunk.data()) < 0 ||
+      (compress && (H5Pset_shuffle(dcpl.id()) < 0 || H5Pset_deflate(dcpl.id(), 1) < 0)) ||
       H5Pset_fletcher32(dcpl.id()) < 0)
     fail(where(loc, name), "cannot set up chunked dataset");
   const hid_t ftype = type == Type::Float64 ? H5T_IEEE_F64LE : H5T_STD_I64LE;

@@ -79,9 +79,10 @@ Dataset open_dataset(hid_t loc, const std::string& path);
 void hard_link(hid_t src_loc, const std::string& src_path, hid_t dst_loc, const std::string& dst_name);
 
 // Extensible chunked datasets of shape [rows][inner...] with rows unlimited (starting at 0).
-// The chunk holds whole rows: about 64 KiB worth, at least one row and at most 1024.
+// The chunk holds whole rows: about 64 KiB worth, at least one row and at most 1024. `compress`:
+// shuffled and deflated (level 1), for rows that are mostly zeros (a profile above its flow).
 Dataset create_extensible(hid_t loc, const std::string& name, Type type,
-                          const std::vector<hsize_t>& inner = {});
+                          const std::vector<hsize_t>& inner = {}, bool compress = false);
 // Appends `rows` rows of product(inner) values each, stored contiguously in `data`.
 void append_rows(const Dataset& ds, const double* data, hsize_t rows);
 void append_rows(const Dataset& ds, const std::int64_t* data, hsize_t rows);

@@ -36,6 +36,20 @@ struct FluidProfile {
   bool empty() const { return z.empty(); }
 };
 
+// The contact stress's profile along z averaged over the steps between two frames, sampled in the
+// run (core/system/stress_sampler.hpp), so that impacts shorter than the frame interval are all
+// seen. Bin k spans [lo + k bin, lo + (k + 1) bin]; its value is the mean over the `samples`
+// sampled steps of sum_c f_c (x) b_c times the fraction of the branch segment of contact c inside
+// the bin (force times length; the layer's P^c divides by its volume). `outside` is the mean number
+// of contacts a sample had partly outside the bins (above an open top).
+struct StressProfile {
+  double lo = 0.0, bin = 0.0;
+  std::vector<Mat3> value;
+  std::int64_t samples = 0;
+  double outside = 0.0;
+  bool empty() const { return value.empty(); }
+};
+
 struct Snapshot {
   std::int64_t step = 0;
   double time = 0.0;
@@ -48,6 +62,7 @@ struct Snapshot {
   std::vector<SnapshotContact> contacts;
   std::vector<Vec3> fluid_force;   // optional: the fluid's drag on each grain (no buoyancy); empty without a fluid
   FluidProfile fluid;              // optional, empty unless the fluid flows
+  StressProfile contact_stress;    // optional (output.contact_stress), empty unless sampled
 
   std::size_t size() const { return id.size(); }
 };

@@ -354,6 +354,12 @@ Scene load_scene_text(const std::string& text, const std::string& name) {
     sc.output_file = o->optional<std::string>("file", "");
     sc.output_every = o->nonnegative_or<double>("every", 0.0);
     sc.output_contacts = o->optional<bool>("contacts", true);
+    if (auto cs = o->optional_map("contact_stress")) {
+      sc.contact_stress = true;
+      sc.contact_stress_bin = cs->positive_or<double>("bin", 0.0);
+      sc.contact_stress_samples_per_tc = cs->positive_or<double>("samples_per_tc", 10.0);
+      cs->finish();
+    }
     sc.xdmf = o->optional<bool>("xdmf", true);
     sc.lammps_dump = o->optional<std::string>("lammps_dump", "");
     o->finish();

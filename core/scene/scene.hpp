@@ -114,6 +114,12 @@ struct Scene {
   std::string output_file;           // empty: no output
   double output_every = 0;           // time between frames (0: first and last only)
   bool output_contacts = true;
+  // output.contact_stress (core/system/stress_sampler.hpp): the contact stress along z sampled
+  // `contact_stress_samples_per_tc` times a contact duration and averaged between frames, in bins
+  // of `contact_stress_bin` (0: a twentieth of the mean diameter).
+  bool contact_stress = false;
+  double contact_stress_bin = 0;
+  double contact_stress_samples_per_tc = 10;
   bool xdmf = true;
   std::string lammps_dump;           // empty: none
   // stability

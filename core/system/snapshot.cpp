@@ -45,9 +45,11 @@ Snapshot take_snapshot(const System& sys) {
   return s;
 }
 
-void with_snapshot(System& sys, std::vector<SnapshotContact> contacts, const std::function<void(const Snapshot&)>& use) {
+void with_snapshot(System& sys, std::vector<SnapshotContact> contacts, const std::function<void(const Snapshot&)>& use,
+                   StressProfile contact_stress) {
   Snapshot s = frame_header(sys);
   s.contacts = std::move(contacts);
+  s.contact_stress = std::move(contact_stress);
   struct Lent {
     Particles& p;
     Snapshot& s;

@@ -9,11 +9,13 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 
 #include "core/integrate/run.hpp"
 #include "core/io/checkpoint.hpp"
 #include "core/io/hdf5_handle.hpp"
+#include "core/scene/build.hpp"
 #include "core/scene/embedded.hpp"
 #include "core/scene/scene.hpp"
 
@@ -176,4 +178,56 @@ TEST(Restart, PairsStoredAsDoublesStillResume) {
     h5::write_array(f.id(), "pairs", dims, pairs.data());
   }
   expect_bit_identical(whole, run_to(text, 600, ckpt, ""), "pairs as doubles");
+}
+
+// The contact stress a run samples between frames (output.contact_stress) is part of the state: a
+// checkpoint written between two frames holds the samples since the last frame, so the resumed
+// run's next frame averages the same samples, bit for bit. The whole run has frames at 0, N + 1 and
+// 2N and checkpoints every N steps; at the frame N + 1 the checkpoint of step N is copied aside
+// (the run's end overwrites the file), and the run resumed from it must give both later frames.
+TEST(Restart, TheContactStressSampledBetweenFramesSurvivesACheckpoint) {
+  const std::string dir = ::testing::TempDir(), tag = std::to_string(getpid());
+  const std::string ckpt = dir + "/sampled_" + tag + ".ckpt.h5", mid = dir + "/sampled_mid_" + tag + ".ckpt.h5";
+  const std::int64_t n = 1500;
+  auto run = [&](const std::string& resume) {
+    Scene sc = load_scene_text(std::string(kFlow) + "output: {contact_stress: {samples_per_tc: 10}}\n", "restart");
+    sc.steps = 2 * n;
+    sc.duration = 0;
+    sc.output_file.clear();
+    std::vector<Snapshot> frames;
+    RunOptions o;
+    o.progress = false;
+    o.resume_from = resume;
+    if (resume.empty()) {
+      o.checkpoint_file = ckpt;
+      o.checkpoint_every = n;
+    }
+    o.on_frame = [&](const Snapshot& s) {
+      frames.push_back(s);
+      if (resume.empty() && s.step == n + 1) std::filesystem::copy_file(ckpt, mid, std::filesystem::copy_options::overwrite_existing);
+    };
+    const System probe = build_system(sc);
+    sc.output_every = double(n + 1) * probe.dt;
+    run_scene(sc, o);
+    return frames;
+  };
+  const std::vector<Snapshot> whole = run("");
+  ASSERT_EQ(whole.size(), 3u);
+  ASSERT_EQ(whole[1].step, n + 1);
+  const std::vector<Snapshot> resumed = run(mid);
+  ASSERT_EQ(resumed.size(), 2u);
+  for (int k = 0; k < 2; ++k) {
+    const StressProfile &a = whole[k + 1].contact_stress, &b = resumed[k].contact_stress;
+    ASSERT_EQ(resumed[k].step, whole[k + 1].step);
+    EXPECT_EQ(a.samples, b.samples) << "frame at step " << whole[k + 1].step;
+    ASSERT_EQ(a.value.size(), b.value.size());
+    std::size_t differ = 0, nonzero = 0;
+    for (std::size_t q = 0; q < a.value.size(); ++q) differ += a.value[q] != b.value[q], nonzero += !a.value[q].isZero(0);
+    EXPECT_EQ(differ, 0u) << "bins that differ, frame at step " << whole[k + 1].step;
+    EXPECT_GT(nonzero, 10u);
+  }
+  // (n + 1) / 5 samples precede the first later frame: the restored ones are in it
+  EXPECT_EQ(whole[1].contact_stress.samples, (n + 1) / 5);
+  std::remove(ckpt.c_str());
+  std::remove(mid.c_str());
 }

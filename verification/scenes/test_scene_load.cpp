@@ -84,6 +84,24 @@ TEST(Scenes, WrongTypesAndRangesNameTheKey) {
   EXPECT_NE(msg.find("particles.count"), std::string::npos) << msg;
 }
 
+TEST(Scenes, TheSampledContactStressIsReadAndItsBadValuesNameTheKey) {
+  const Scene sc = load_scene_text(kBase + std::string("output: {contact_stress: {bin: 0.1, samples_per_tc: 4}}\n"), "s.yaml");
+  EXPECT_TRUE(sc.contact_stress);
+  EXPECT_EQ(sc.contact_stress_bin, 0.1);
+  EXPECT_EQ(sc.contact_stress_samples_per_tc, 4.0);
+  const Scene plain = load_scene_text(kBase + std::string("output: {contact_stress: {}}\n"), "s.yaml");
+  EXPECT_TRUE(plain.contact_stress);
+  EXPECT_EQ(plain.contact_stress_bin, 0.0);  // a twentieth of the mean diameter, at the run
+  EXPECT_EQ(plain.contact_stress_samples_per_tc, 10.0);
+  EXPECT_FALSE(load_scene_text(kBase, "s.yaml").contact_stress);
+  std::string msg = input_error(kBase + std::string("output: {contact_stress: {bin: -0.1}}\n"));
+  EXPECT_NE(msg.find("output.contact_stress.bin"), std::string::npos) << msg;
+  msg = input_error(kBase + std::string("output: {contact_stress: {samples_per_tc: 0}}\n"));
+  EXPECT_NE(msg.find("samples_per_tc"), std::string::npos) << msg;
+  msg = input_error(kBase + std::string("output: {contact_stress: {bins: 0.1}}\n"));
+  EXPECT_NE(msg.find("bins"), std::string::npos) << msg;
+}
+
 TEST(Scenes, ContradictoryPhysicsIsRefusedWithAReason) {
   std::string msg = input_error(replace(kBase, "periodic: [x, z]}", "periodic: [x], lees_edwards: {shear_rate: 1}}"));
   EXPECT_NE(msg.find("periodic: [x, z]"), std::string::npos) << msg;
