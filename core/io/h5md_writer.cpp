@@ -112,7 +112,7 @@ void H5mdWriter::validate(const Snapshot& s) const {
 }
 
 h5::Dataset H5mdWriter::element(hid_t parent, const std::string& name, h5::Type type,
-                                const std::vector<hsize_t>& inner, bool compress) {
+                                const std::vector<hsize_t>& inner, hsize_t compress) {
   h5::Group g = h5::create_group(parent, name);
   h5::hard_link(file_.id(), "/particles/all/position/step", g.id(), "step");
   h5::hard_link(file_.id(), "/particles/all/position/time", g.id(), "time");
@@ -162,7 +162,7 @@ void H5mdWriter::create_elements(const Snapshot& s) {
     h5::Group cs = h5::create_group(obs.id(), "contact_stress");
     const double grid[2] = {s.contact_stress.lo, s.contact_stress.bin};
     h5::write_array(cs.id(), "grid", {2}, grid);
-    p_.stress_value = element(cs.id(), "tensor", h5::Type::Float64, {hsize_t(stress_bins_), 3, 3}, true);
+    p_.stress_value = element(cs.id(), "tensor", h5::Type::Float64, {hsize_t(stress_bins_), 3, 3}, 128);
     p_.stress_samples = element(cs.id(), "samples", h5::Type::Int64);
     p_.stress_outside = element(cs.id(), "outside", h5::Type::Float64);
   }
@@ -213,12 +213,16 @@ void H5mdWriter::append(const Snapshot& s) {
     h5::append_rows(p_.fluid_stress, s.fluid.stress.data(), 1);
   }
   if (stress_bins_ > 0) {
-    // Eigen's matrices are column-major: written transposed, so that value[t][k][a][b] = P_ab.
-    std::vector<double> rows(9 * stress_bins_);
-    for (std::size_t k = 0; k < stress_bins_; ++k)
+    // Up to the last non-zero bin (above it the flow has no contacts). Eigen's matrices are
+    // column-major: written transposed, so that value[t][k][a][b] = P_ab.
+    const std::vector<Mat3>& v = s.contact_stress.value;
+    std::size_t used = stress_bins_;
+    while (used > 0 && (v[used - 1].array() == 0.0).all()) --used;
+    std::vector<double> rows(9 * used);
+    for (std::size_t k = 0; k < used; ++k)
       for (int a = 0; a < 3; ++a)
-        for (int b = 0; b < 3; ++b) rows[9 * k + 3 * a + b] = s.contact_stress.value[k](a, b);
-    h5::append_rows(p_.stress_value, rows.data(), 1);
+        for (int b = 0; b < 3; ++b) rows[9 * k + 3 * a + b] = v[k](a, b);
+    h5::append_row_prefix(p_.stress_value, rows.data(), used);
     h5::append_rows(p_.stress_samples, &s.contact_stress.samples, 1);
     h5::append_rows(p_.stress_outside, &s.contact_stress.outside, 1);
   }

@@ -20,8 +20,9 @@
 //       velocity {step, time (links), value double[T][K]}, stress {step, time, value double[T][K-1]}
 //   /observables/contact_stress (only when the first frame has one, Snapshot::contact_stress)
 //       grid double[2] = [lo, bin] (bin k spans [lo + k bin, lo + (k + 1) bin]);
-//       tensor {step, time (links), value double[T][B][3][3]} (shuffled and deflated: zero above
-//       the flow), samples {.., value int64[T]}, outside {.., value double[T]}
+//       tensor {step, time (links), value double[T][B][3][3]} (chunks of 128 bins, shuffled and
+//       deflated; the bins past a frame's last non-zero one are not stored and read back as 0),
+//       samples {.., value int64[T]}, outside {.., value double[T]}
 //   /parameters                scene = the scene text; @dimension; @units; provenance/@<key>
 //
 // Each append writes the values first and position/step last, then flushes the file, so a run
@@ -68,7 +69,7 @@ class H5mdWriter {
   void validate(const Snapshot& s) const;
   void create_elements(const Snapshot& s);
   h5::Dataset element(hid_t parent, const std::string& name, h5::Type type,
-                      const std::vector<hsize_t>& inner = {}, bool compress = false);
+                      const std::vector<hsize_t>& inner = {}, hsize_t compress = 0);
   void append_contacts(const Snapshot& s);
 
   std::string path_;

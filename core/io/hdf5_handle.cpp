@@ -203,7 +203,7 @@ void hard_link(hid_t src_loc, const std::string& src_path, hid_t dst_loc, const 
 }
 
 Dataset create_extensible(hid_t loc, const std::string& name, Type type, const std::vector<hsize_t>& inner,
-                          bool compress) {
+                          hsize_t compress) {
   std::vector<hsize_t> dims{0}, maxdims{H5S_UNLIMITED}, chunk{1};
   hsize_t row_bytes = 8;
   for (hsize_t d : inner) {
@@ -220,11 +220,15 @@ Dataset create_extensible(hid_t loc, const std::string& name, Type type, const s
     const hsize_t per_particle = row_bytes / chunk[1];
     chunk[1] = std::max<hsize_t>(1, kFrameChunkBytes / per_particle);
   }
+  if (compress > 0 && !inner.empty()) {
+    chunk[0] = 1;
+    chunk[1] = std::min<hsize_t>(compress, std::max<hsize_t>(inner[0], 1));
+  }
   Dataspace space(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), maxdims.data()));
   PropList dcpl = track_times_off(H5P_DATASET_CREATE);
   // Fletcher-32 checksums per chunk: a damaged chunk is an error on reading, not silent garbage.
   if (!space || !dcpl || H5Pset_chunk(dcpl.id(), static_cast<int>(chunk.size()), chunk.data()) < 0 ||
-      (compress && (H5Pset_shuffle(dcpl.id()) < 0 || H5Pset_deflate(dcpl.id(), 1) < 0)) ||
+      (compress > 0 && (H5Pset_shuffle(dcpl.id()) < 0 || H5Pset_deflate(dcpl.id(), 1) < 0)) ||
       H5Pset_fletcher32(dcpl.id()) < 0)
     fail(where(loc, name), "cannot set up chunked dataset");
   const hid_t ftype = type == Type::Float64 ? H5T_IEEE_F64LE : H5T_STD_I64LE;
@@ -235,6 +239,23 @@ Dataset create_extensible(hid_t loc, const std::string& name, Type type, const s
 
 void append_rows(const Dataset& ds, const double* data, hsize_t rows) {
   append_raw(ds, native(Type::Float64), data, rows);
+}
+void append_row_prefix(const Dataset& ds, const double* data, hsize_t prefix) {
+  std::vector<hsize_t> dims = shape(ds);
+  if (dims.size() < 2 || prefix > dims[1]) fail(where(ds.id()), "a row prefix longer than the row");
+  std::vector<hsize_t> start(dims.size(), 0), count = dims;
+  start[0] = dims[0];
+  count[0] = 1;
+  count[1] = prefix;
+  dims[0] += 1;
+  if (H5Dset_extent(ds.id(), dims.data()) < 0) fail(where(ds.id()), "cannot extend dataset");
+  if (prefix == 0) return;
+  Dataspace fspace(H5Dget_space(ds.id()));
+  Dataspace mspace(H5Screate_simple(static_cast<int>(count.size()), count.data(), nullptr));
+  if (!fspace || !mspace ||
+      H5Sselect_hyperslab(fspace.id(), H5S_SELECT_SET, start.data(), nullptr, count.data(), nullptr) < 0 ||
+      H5Dwrite(ds.id(), native(Type::Float64), mspace.id(), fspace.id(), H5P_DEFAULT, data) < 0)
+    fail(where(ds.id()), "cannot append a row");
 }
 void append_rows(const Dataset& ds, const std::int64_t* data, hsize_t rows) {
   append_raw(ds, native(Type::Int64), data, rows);

@@ -80,12 +80,17 @@ void hard_link(hid_t src_loc, const std::string& src_path, hid_t dst_loc, const 
 
 // Extensible chunked datasets of shape [rows][inner...] with rows unlimited (starting at 0).
 // The chunk holds whole rows: about 64 KiB worth, at least one row and at most 1024. `compress`:
-// shuffled and deflated (level 1), for rows that are mostly zeros (a profile above its flow).
+// shuffled and deflated (level 1), one row a chunk and `compress` entries of the first inner axis,
+// for rows whose tail is zeros (a profile above its flow): append_row_prefix writes the rest,
+// and the chunks it leaves out are neither stored nor compressed (they read back as 0).
 Dataset create_extensible(hid_t loc, const std::string& name, Type type,
-                          const std::vector<hsize_t>& inner = {}, bool compress = false);
+                          const std::vector<hsize_t>& inner = {}, hsize_t compress = 0);
 // Appends `rows` rows of product(inner) values each, stored contiguously in `data`.
 void append_rows(const Dataset& ds, const double* data, hsize_t rows);
 void append_rows(const Dataset& ds, const std::int64_t* data, hsize_t rows);
+// Appends one row of which only the first `prefix` entries of the first inner axis are written
+// (`data` holds those, contiguously); the rest reads back as 0.
+void append_row_prefix(const Dataset& ds, const double* data, hsize_t prefix);
 // Reads rows [first, first + rows) into `out` (room for rows * product(inner) values).
 void read_rows(const Dataset& ds, hsize_t first, hsize_t rows, double* out);
 void read_rows(const Dataset& ds, hsize_t first, hsize_t rows, std::int64_t* out);

@@ -39,6 +39,12 @@ TEST(H5mdContactStress, TheProfilesReadBackBitForBit) {
     frames.push_back(random_snapshot(rng, 2, 6, k * 10, kPeriodicX, false));
     frames.back().contact_stress = profile(rng, 40, 7 + k);
   }
+  // The tail past the last non-zero bin is not stored (bin 39 is zero, k % 3 == 0); a frame with
+  // no contact at all stores none of its row.
+  for (int k = 30; k < 39; ++k) frames[1].contact_stress.value[k].setZero();
+  frames.push_back(random_snapshot(rng, 2, 6, 30, kPeriodicX, false));
+  frames.back().contact_stress = profile(rng, 40, 0);
+  for (Mat3& m : frames.back().contact_stress.value) m.setZero();
   H5mdMeta meta;
   meta.dimension = 2;
   {
@@ -60,7 +66,7 @@ TEST(H5mdContactStress, TheProfilesReadBackBitForBit) {
   // The file's rows are P_ab with a the row: value[t][k][0][2] is P_xz.
   h5::File f = h5::open_file(dir.file("c.h5"));
   const std::vector<double> raw = h5::read_array(f.id(), "/observables/contact_stress/tensor/value");
-  ASSERT_EQ(raw.size(), 3 * 40 * 9u);
+  ASSERT_EQ(raw.size(), 4 * 40 * 9u);
   EXPECT_EQ(raw[9 * 1 + 2], frames[0].contact_stress.value[1](0, 2));
   EXPECT_EQ(raw[9 * 1 + 6], frames[0].contact_stress.value[1](2, 0));
   // A file without the group reads back without a profile.
