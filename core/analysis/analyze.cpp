@@ -134,7 +134,8 @@ std::string sparse_contact_sampling_warning(double frame_gap, double contact_tim
   if (!(frame_gap > kSparse * contact_time) || !(contact_time > 0)) return "";
   return fmt::format("the frames are {:.3g} apart, {:.0f} contact durations (t_c = {:.3g}): a frame sees an impact's "
                      "or a collision's force only while it lasts, so the contact stress and the momentum balance "
-                     "carry that sampling; frames a few t_c apart remove it (golden/README.md, \"Sampling the contacts\")",
+                     "carry that sampling; output.contact_stress in the scene (the run then samples it between "
+                     "frames) or frames a few t_c apart remove it (golden/README.md, \"Sampling the contacts\")",
                      frame_gap, frame_gap / contact_time, contact_time);
 }
 

@@ -105,7 +105,7 @@ AnalyzeResult analyze(const AnalyzeOptions& opt);
 // contact durations t_c apart ("" otherwise): a frame sees the force of an impact or a collision
 // only if it falls inside it, so the contact stress carries that sampling (golden/README.md,
 // "Sampling the contacts": frames 30 t_c apart left the CI viscous saltation's balance at 9 %,
-// 3 t_c apart at 1.4 %).
+// 3 t_c apart at 1.4 %). Not given where every frame's P^c is the run's sampled profile.
 std::string sparse_contact_sampling_warning(double frame_gap, double contact_time);
 
 // The summary.json object: inputs, grid, frames, timing, and the rheology summary.

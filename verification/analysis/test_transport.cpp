@@ -45,7 +45,8 @@ TEST(Transport, TheClassifierReproducesTableIIForEveryRowOfTableS1) {
 
 // 190 grains on a glued base, run to t = 70 under `forces` and analysed over layers of width 0.5
 // from t = 50 (settled: before t = 45 the surface grains still sink), with the scene's gravity.
-AnalyzeOptions settle_bed(const std::string& forces, const test::ScratchDir& dir, Scene& sc) {
+AnalyzeOptions settle_bed(const std::string& forces, const test::ScratchDir& dir, Scene& sc,
+                          const std::string& output = "{every: 1.0, contacts: true}") {
   const std::string text = R"(
 scene: bed
 dimension: 2
@@ -58,7 +59,7 @@ contact:
 walls: [{type: glued, side: bottom, thickness: 1.5}]
 forces: )" + forces + R"(
 time: {dt_over_tc: 0.02, duration: 70}
-output: {every: 1.0, contacts: true}
+output: )" + output + R"(
 )";
   sc = load_scene_text(text, "bed");
   RunOptions ro;
@@ -104,6 +105,37 @@ TEST(Transport, ABedAtRestCarriesItsBuoyantWeightLayerByLayer) {
   AnalyzeOptions dry = o;
   dry.buoyant_gravity_z = -1.0;
   EXPECT_GT(analyze(dry).transport.weight_balance_error, 0.3);
+}
+
+// The same bed with the contact stress sampled in the run (output.contact_stress): at rest the
+// sampled mean and the frames' instants are one static stress, so the balance is the same to the
+// bed's residual jiggle, and no warning about frames far apart is given.
+TEST(Transport, ABedAtRestSampledBetweenFramesHasTheFramesStressAndNoWarning) {
+  const std::string forces =
+      "[{gravity: [0, -1]}, {fluid: {density: 0.37736, viscosity: 0.096946, flow: {shields: 0.8, from: 1000}}}]";
+  test::ScratchDir dir;
+  Scene sc;
+  const AnalyzeOptions o = settle_bed(forces, dir, sc, "{every: 1.0, contacts: true, contact_stress: {}}");
+  const AnalyzeResult sampled = analyze(o);
+  EXPECT_EQ(sampled.sampled_frames, sampled.frames);
+  // dt/t_c = 0.02 and 10 samples a t_c: every 5th step, so a frame 1.0 apart averages 1 / (5 dt)
+  const System sys = build_system(sc);
+  EXPECT_NEAR(sampled.samples_per_frame, 1.0 / (5 * sys.dt), 1.0);
+  AnalyzeOptions lists = o;
+  lists.frame_contacts = true;
+  const AnalyzeResult instants = analyze(lists);
+  EXPECT_EQ(instants.sampled_frames, 0u);
+  // The beds' balance differs by the residual jiggle between the frames (seed 5: 0.01070 sampled,
+  // 0.01048 from the frames' lists; bounded at 3e-3, a tenth of the balance bound above).
+  EXPECT_NEAR(sampled.transport.weight_balance_error, instants.transport.weight_balance_error, 3e-3);
+  EXPECT_LT(sampled.transport.weight_balance_error, 0.03);
+  auto warned = [](const AnalyzeResult& r) {
+    for (const std::string& w : r.warnings)
+      if (w.find("contact durations") != std::string::npos) return true;
+    return false;
+  };
+  EXPECT_FALSE(warned(sampled)) << "frames far apart, but the run sampled the contacts between them";
+  EXPECT_TRUE(warned(instants));
 }
 
 // Frames more than 10 contact durations apart get the warning, with the ratio; closer ones, or an
