@@ -27,11 +27,12 @@ forces:
   - {gravity: [0.80902, -0.58779]}
   - {fluid: {density: 0.0005, viscosity: 0.0044710}}
 time: {dt_over_tc: 0.02, duration: 300}
-# Frames every 0.1, not 1.0: the contact stress of collisions lasts about t_c (0.031), so frames a
-# time unit apart sample it too sparsely for the momentum balance (seed 11, the same trajectory
-# analysed at both rates: -P_xz balance within 0.046 and P_zz within 0.045 of the buoyant weight
-# with frames every 1.0, 0.010 and 0.016 every 0.1; golden/README.md, "Sampling the contacts").
-output: {every: 0.1, contacts: true}
+# The contact stress is sampled in the run every t_c/10 and averaged between frames
+# (output.contact_stress): a frame's contact list sees an impact only while it lasts (about t_c),
+# and frames far apart missed the momentum balance by 5-35 % (golden/README.md, "Sampling the
+# contacts"). Frames every 0.1 still sample the kinetic stress of the grains in flight: turbulent
+# saltation, seed 11, -P_xz + tau_f = tau within 0.179 with frames every 1.0, 0.017 every 0.1.
+output: {every: 0.1, contacts: true, contact_stress: {}}
 # The paper's soft k = 5000 m g/d meets collisions at several sqrt(g d) here: a grain hitting the
 # glued base at 7 sqrt(g d) overlaps by 0.2 r (delta = v sqrt(m/k)), and seed 11 on a first base passed 0.2 r at
 # t = 85. The linear law's contact time does not depend on the overlap, so each contact stays

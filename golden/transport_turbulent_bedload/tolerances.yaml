@@ -1,25 +1,25 @@
-# Tolerances of transport_turbulent_bedload, per size; the ci section was written by `demcheck golden regen` on 2026-12-22T10:06:24Z. An entry with by_hand: true is kept by regen; write its reason.
+# Tolerances of transport_turbulent_bedload, per size; the ci section was written by `demcheck golden regen` on 2026-12-22T13:17:37Z. An entry with by_hand: true is kept by regen; write its reason.
 ci:
   c_mu:
-    abs: 0.053908968447639316
+    abs: 0.053416115034514725
     rel: 0.01
-    reason: "prediction interval of one new sample from the 10 seeds 11-20: t = 6.59 (Student, 9 degrees of freedom, two-sided 0.0001) x sigma 0.0078 x sqrt(1 + 1/10) = 0.0539; at least 0.01 absolute and 0.01 of the reference. Another seed, compiler, machine or summation order is another sample of the same statistics"
+    reason: "prediction interval of one new sample from the 10 seeds 11-20: t = 6.59 (Student, 9 degrees of freedom, two-sided 0.0001) x sigma 0.00772 x sqrt(1 + 1/10) = 0.0534; at least 0.01 absolute and 0.01 of the reference. Another seed, compiler, machine or summation order is another sample of the same statistics"
   flux:
     abs: 0.5183972149510041
     rel: 0.01
     reason: "prediction interval of one new sample from the 10 seeds 11-20: t = 6.59 (Student, 9 degrees of freedom, two-sided 0.0001) x sigma 0.075 x sqrt(1 + 1/10) = 0.518; at least 0 absolute and 0.01 of the reference. Another seed, compiler, machine or summation order is another sample of the same statistics"
   i_mean:
-    abs: 0.10937646125279575
+    abs: 0.11154499180508728
     rel: 0.01
-    reason: "prediction interval of one new sample from the 10 seeds 11-20: t = 6.59 (Student, 9 degrees of freedom, two-sided 0.0001) x sigma 0.0158 x sqrt(1 + 1/10) = 0.109; at least 0 absolute and 0.01 of the reference. Another seed, compiler, machine or summation order is another sample of the same statistics"
+    reason: "prediction interval of one new sample from the 10 seeds 11-20: t = 6.59 (Student, 9 degrees of freedom, two-sided 0.0001) x sigma 0.0161 x sqrt(1 + 1/10) = 0.112; at least 0 absolute and 0.01 of the reference. Another seed, compiler, machine or summation order is another sample of the same statistics"
   mu_mean:
-    abs: 0.037447547367231472
+    abs: 0.034729541451847937
     rel: 0.01
-    reason: "prediction interval of one new sample from the 10 seeds 11-20: t = 6.59 (Student, 9 degrees of freedom, two-sided 0.0001) x sigma 0.00542 x sqrt(1 + 1/10) = 0.0374; at least 0.005 absolute and 0.01 of the reference. Another seed, compiler, machine or summation order is another sample of the same statistics"
+    reason: "prediction interval of one new sample from the 10 seeds 11-20: t = 6.59 (Student, 9 degrees of freedom, two-sided 0.0001) x sigma 0.00502 x sqrt(1 + 1/10) = 0.0347; at least 0.005 absolute and 0.01 of the reference. Another seed, compiler, machine or summation order is another sample of the same statistics"
   mu_min:
-    abs: 0.080084813324877185
+    abs: 0.079695710788787039
     rel: 0.01
-    reason: "prediction interval of one new sample from the 10 seeds 11-20: t = 6.59 (Student, 9 degrees of freedom, two-sided 0.0001) x sigma 0.0116 x sqrt(1 + 1/10) = 0.0801; at least 0 absolute and 0.01 of the reference. Another seed, compiler, machine or summation order is another sample of the same statistics"
+    reason: "prediction interval of one new sample from the 10 seeds 11-20: t = 6.59 (Student, 9 degrees of freedom, two-sided 0.0001) x sigma 0.0115 x sqrt(1 + 1/10) = 0.0797; at least 0 absolute and 0.01 of the reference. Another seed, compiler, machine or summation order is another sample of the same statistics"
   n_closed:
     abs: 8.7475084470584967
     rel: 0.01
@@ -37,18 +37,18 @@ ci:
     rel: 0.01
     reason: "prediction interval of one new sample from the 10 seeds 11-20: t = 6.59 (Student, 9 degrees of freedom, two-sided 0.0001) x sigma 0.00307 x sqrt(1 + 1/10) = 0.0212; at least 0.003 absolute and 0.01 of the reference. Another seed, compiler, machine or summation order is another sample of the same statistics"
   pzz_mean:
-    abs: 0.16205927661616237
+    abs: 0.16095668046558956
     rel: 0.01
-    reason: "prediction interval of one new sample from the 10 seeds 11-20: t = 6.59 (Student, 9 degrees of freedom, two-sided 0.0001) x sigma 0.0234 x sqrt(1 + 1/10) = 0.162; at least 0 absolute and 0.01 of the reference. Another seed, compiler, machine or summation order is another sample of the same statistics"
+    reason: "prediction interval of one new sample from the 10 seeds 11-20: t = 6.59 (Student, 9 degrees of freedom, two-sided 0.0001) x sigma 0.0233 x sqrt(1 + 1/10) = 0.161; at least 0 absolute and 0.01 of the reference. Another seed, compiler, machine or summation order is another sample of the same statistics"
   shear_balance_error:
-    abs: 0.025608930847250518
+    abs: 0.024082296912883581
     rel: 0.01
-    reason: "prediction interval of one new sample from the 10 seeds 11-20: t = 6.59 (Student, 9 degrees of freedom, two-sided 0.0001) x sigma 0.0037 x sqrt(1 + 1/10) = 0.0256; at least 0 absolute and 0.01 of the reference. Another seed, compiler, machine or summation order is another sample of the same statistics"
+    reason: "prediction interval of one new sample from the 10 seeds 11-20: t = 6.59 (Student, 9 degrees of freedom, two-sided 0.0001) x sigma 0.00348 x sqrt(1 + 1/10) = 0.0241; at least 0 absolute and 0.01 of the reference. Another seed, compiler, machine or summation order is another sample of the same statistics"
   vertical_balance_error:
-    abs: 0.025027310299297074
+    abs: 0.0014704595824134713
     rel: 0.01
-    reason: "prediction interval of one new sample from the 10 seeds 11-20: t = 6.59 (Student, 9 degrees of freedom, two-sided 0.0001) x sigma 0.00362 x sqrt(1 + 1/10) = 0.025; at least 0 absolute and 0.01 of the reference. Another seed, compiler, machine or summation order is another sample of the same statistics"
+    reason: "prediction interval of one new sample from the 10 seeds 11-20: t = 6.59 (Student, 9 degrees of freedom, two-sided 0.0001) x sigma 0.000213 x sqrt(1 + 1/10) = 0.00147; at least 0 absolute and 0.01 of the reference. Another seed, compiler, machine or summation order is another sample of the same statistics"
   weight_balance_error:
-    abs: 0.034811896540934716
+    abs: 0.0071808112970417224
     rel: 0.01
-    reason: "prediction interval of one new sample from the 10 seeds 11-20: t = 6.59 (Student, 9 degrees of freedom, two-sided 0.0001) x sigma 0.00503 x sqrt(1 + 1/10) = 0.0348; at least 0 absolute and 0.01 of the reference. Another seed, compiler, machine or summation order is another sample of the same statistics"
+    reason: "prediction interval of one new sample from the 10 seeds 11-20: t = 6.59 (Student, 9 degrees of freedom, two-sided 0.0001) x sigma 0.00104 x sqrt(1 + 1/10) = 0.00718; at least 0 absolute and 0.01 of the reference. Another seed, compiler, machine or summation order is another sample of the same statistics"

@@ -28,8 +28,9 @@ forces:
   - {fluid: {density: 0.37736, viscosity: 0.096946,
              flow: {shields: 0.8, mixing_length: van_driest, spacing: 0.1, every: 20, from: 15}}}
 time: {dt_over_tc: 0.02, duration: 400}
-# Frames every 0.1, not 1.0: the contact stress of impacts lasts about t_c (0.031), so frames
-# a time unit apart sample it too sparsely for the momentum balance (seed 11, the same trajectory
-# analysed at both rates: viscous saltation -P_xz + tau_f = tau within 0.087 and P_zz within 0.109
-# with frames every 1.0, 0.014 and 0.010 every 0.1; golden/README.md, "Sampling the contacts").
-output: {every: 0.1, contacts: true}
+# The contact stress is sampled in the run every t_c/10 and averaged between frames
+# (output.contact_stress): a frame's contact list sees an impact only while it lasts (about t_c),
+# and frames far apart missed the momentum balance by 5-35 % (golden/README.md, "Sampling the
+# contacts"). Frames every 0.1 still sample the kinetic stress of the grains in flight: turbulent
+# saltation, seed 11, -P_xz + tau_f = tau within 0.179 with frames every 1.0, 0.017 every 0.1.
+output: {every: 0.1, contacts: true, contact_stress: {}}

@@ -1,25 +1,25 @@
-# Tolerances of transport_viscous_bedload, per size; the ci section was written by `demcheck golden regen` on 2026-12-22T10:17:15Z. An entry with by_hand: true is kept by regen; write its reason.
+# Tolerances of transport_viscous_bedload, per size; the ci section was written by `demcheck golden regen` on 2026-12-22T13:19:39Z. An entry with by_hand: true is kept by regen; write its reason.
 ci:
   c_mu:
-    abs: 0.028190588002797647
+    abs: 0.026909235429356332
     rel: 0.01
-    reason: "prediction interval of one new sample from the 10 seeds 11-20: t = 6.59 (Student, 9 degrees of freedom, two-sided 0.0001) x sigma 0.00408 x sqrt(1 + 1/10) = 0.0282; at least 0.01 absolute and 0.01 of the reference. Another seed, compiler, machine or summation order is another sample of the same statistics"
+    reason: "prediction interval of one new sample from the 10 seeds 11-20: t = 6.59 (Student, 9 degrees of freedom, two-sided 0.0001) x sigma 0.00389 x sqrt(1 + 1/10) = 0.0269; at least 0.01 absolute and 0.01 of the reference. Another seed, compiler, machine or summation order is another sample of the same statistics"
   flux:
     abs: 0.23535668940847426
     rel: 0.01
     reason: "prediction interval of one new sample from the 10 seeds 11-20: t = 6.59 (Student, 9 degrees of freedom, two-sided 0.0001) x sigma 0.034 x sqrt(1 + 1/10) = 0.235; at least 0 absolute and 0.01 of the reference. Another seed, compiler, machine or summation order is another sample of the same statistics"
   i_mean:
-    abs: 0.12881764587949165
+    abs: 0.12784312001184264
     rel: 0.01
-    reason: "prediction interval of one new sample from the 10 seeds 11-20: t = 6.59 (Student, 9 degrees of freedom, two-sided 0.0001) x sigma 0.0186 x sqrt(1 + 1/10) = 0.129; at least 0 absolute and 0.01 of the reference. Another seed, compiler, machine or summation order is another sample of the same statistics"
+    reason: "prediction interval of one new sample from the 10 seeds 11-20: t = 6.59 (Student, 9 degrees of freedom, two-sided 0.0001) x sigma 0.0185 x sqrt(1 + 1/10) = 0.128; at least 0 absolute and 0.01 of the reference. Another seed, compiler, machine or summation order is another sample of the same statistics"
   mu_mean:
-    abs: 0.043207884396181916
+    abs: 0.044124058686089832
     rel: 0.01
-    reason: "prediction interval of one new sample from the 10 seeds 11-20: t = 6.59 (Student, 9 degrees of freedom, two-sided 0.0001) x sigma 0.00625 x sqrt(1 + 1/10) = 0.0432; at least 0.005 absolute and 0.01 of the reference. Another seed, compiler, machine or summation order is another sample of the same statistics"
+    reason: "prediction interval of one new sample from the 10 seeds 11-20: t = 6.59 (Student, 9 degrees of freedom, two-sided 0.0001) x sigma 0.00638 x sqrt(1 + 1/10) = 0.0441; at least 0.005 absolute and 0.01 of the reference. Another seed, compiler, machine or summation order is another sample of the same statistics"
   mu_min:
-    abs: 0.12134117503874996
+    abs: 0.11987461723539451
     rel: 0.01
-    reason: "prediction interval of one new sample from the 10 seeds 11-20: t = 6.59 (Student, 9 degrees of freedom, two-sided 0.0001) x sigma 0.0175 x sqrt(1 + 1/10) = 0.121; at least 0 absolute and 0.01 of the reference. Another seed, compiler, machine or summation order is another sample of the same statistics"
+    reason: "prediction interval of one new sample from the 10 seeds 11-20: t = 6.59 (Student, 9 degrees of freedom, two-sided 0.0001) x sigma 0.0173 x sqrt(1 + 1/10) = 0.12; at least 0 absolute and 0.01 of the reference. Another seed, compiler, machine or summation order is another sample of the same statistics"
   n_closed:
     abs: 6.3549175547493997
     rel: 0.01
@@ -37,18 +37,18 @@ ci:
     rel: 0.01
     reason: "prediction interval of one new sample from the 10 seeds 11-20: t = 6.59 (Student, 9 degrees of freedom, two-sided 0.0001) x sigma 0.00215 x sqrt(1 + 1/10) = 0.0149; at least 0.003 absolute and 0.01 of the reference. Another seed, compiler, machine or summation order is another sample of the same statistics"
   pzz_mean:
-    abs: 0.1653918583237895
+    abs: 0.16549388246418595
     rel: 0.01
     reason: "prediction interval of one new sample from the 10 seeds 11-20: t = 6.59 (Student, 9 degrees of freedom, two-sided 0.0001) x sigma 0.0239 x sqrt(1 + 1/10) = 0.165; at least 0 absolute and 0.01 of the reference. Another seed, compiler, machine or summation order is another sample of the same statistics"
   shear_balance_error:
-    abs: 0.035419415461614513
+    abs: 0.030961699484599654
     rel: 0.01
-    reason: "prediction interval of one new sample from the 10 seeds 11-20: t = 6.59 (Student, 9 degrees of freedom, two-sided 0.0001) x sigma 0.00512 x sqrt(1 + 1/10) = 0.0354; at least 0 absolute and 0.01 of the reference. Another seed, compiler, machine or summation order is another sample of the same statistics"
+    reason: "prediction interval of one new sample from the 10 seeds 11-20: t = 6.59 (Student, 9 degrees of freedom, two-sided 0.0001) x sigma 0.00448 x sqrt(1 + 1/10) = 0.031; at least 0 absolute and 0.01 of the reference. Another seed, compiler, machine or summation order is another sample of the same statistics"
   vertical_balance_error:
-    abs: 0.038042771365689503
+    abs: 0.0018412173685114564
     rel: 0.01
-    reason: "prediction interval of one new sample from the 10 seeds 11-20: t = 6.59 (Student, 9 degrees of freedom, two-sided 0.0001) x sigma 0.0055 x sqrt(1 + 1/10) = 0.038; at least 0 absolute and 0.01 of the reference. Another seed, compiler, machine or summation order is another sample of the same statistics"
+    reason: "prediction interval of one new sample from the 10 seeds 11-20: t = 6.59 (Student, 9 degrees of freedom, two-sided 0.0001) x sigma 0.000266 x sqrt(1 + 1/10) = 0.00184; at least 0 absolute and 0.01 of the reference. Another seed, compiler, machine or summation order is another sample of the same statistics"
   weight_balance_error:
-    abs: 0.076979496365574121
+    abs: 0.023609322978109658
     rel: 0.01
-    reason: "prediction interval of one new sample from the 10 seeds 11-20: t = 6.59 (Student, 9 degrees of freedom, two-sided 0.0001) x sigma 0.0111 x sqrt(1 + 1/10) = 0.077; at least 0 absolute and 0.01 of the reference. Another seed, compiler, machine or summation order is another sample of the same statistics"
+    reason: "prediction interval of one new sample from the 10 seeds 11-20: t = 6.59 (Student, 9 degrees of freedom, two-sided 0.0001) x sigma 0.00341 x sqrt(1 + 1/10) = 0.0236; at least 0 absolute and 0.01 of the reference. Another seed, compiler, machine or summation order is another sample of the same statistics"
