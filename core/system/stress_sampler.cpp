@@ -27,10 +27,22 @@ bool fold_segment(double zi, double bz, const Mat3& t, double lo, double bin, bo
   }
   const long long k0 = static_cast<long long>(std::floor((a - lo) / bin));
   const long long k1 = static_cast<long long>(std::floor((b - lo) / bin));
-  for (long long k = k0; k <= k1; ++k) {
-    const double e0 = lo + double(k) * bin;
-    const double overlap = std::min(b, e0 + bin) - std::max(a, e0);
-    if (overlap > 0) add(k, overlap / len);
+  if (k1 <= k0) {
+    add(k0, 1.0);
+    return inside;
+  }
+  // The end bins hold the pieces from a up and down to b; the bins between are covered whole and
+  // each gets the same share bin / len (one scaled tensor for all of them: the pass's hot loop).
+  const double inv = 1.0 / len;
+  add(k0, (lo + double(k0 + 1) * bin - a) * inv);
+  add(k1, (b - (lo + double(k1) * bin)) * inv);
+  if (k1 > k0 + 1) {
+    const Mat3 share = (bin * inv) * t;
+    for (long long k = k0 + 1; k < k1; ++k) {
+      if (periodic) bins[static_cast<std::size_t>(((k % nb) + nb) % nb)] += share;
+      else if (k >= 0 && k < nb) bins[static_cast<std::size_t>(k)] += share;
+      else inside = false;
+    }
   }
   return inside;
 }
