@@ -28,7 +28,9 @@ forces:
   - {gravity: [0.80902, -0.58779]}
   - {fluid: {density: 0.0005, viscosity: 0.0044710}}
 time: {dt_over_tc: 0.02, duration: 600}
-output: {every: 2.0, contacts: true}
+# The contact stress sampled in the run every t_c/10 and averaged between frames (golden/README.md,
+# "Sampling the contacts"): frames 2.0 apart alone sampled the impacts' stress too rarely.
+output: {every: 2.0, contacts: true, contact_stress: {}}
 # The paper's soft k = 5000 m g/d meets collisions at several sqrt(g d) here: a grain hitting the
 # glued base at 7 sqrt(g d) overlaps by 0.2 r (delta = v sqrt(m/k)), and seed 11 on a first base passed 0.2 r at
 # t = 85. The linear law's contact time does not depend on the overlap, so each contact stays
