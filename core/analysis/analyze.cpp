@@ -116,9 +116,15 @@ double producer_value(const nlohmann::json& inputs, const char* key) {
 // The warning of sparse_contact_sampling_warning (analyze.hpp) for these frames: t_c = dt /
 // dt_over_tc from the producer's provenance (none without it), the gap the median of the selected
 // frames' spacing.
-std::string sparse_contact_sampling(const nlohmann::json& inputs, const std::vector<FrameRef>& refs) {
+// With every frame's P^c sampled in the run, the gap is the sampling interval instead (the
+// producer's contact_stress_sample_every steps).
+std::string sparse_contact_sampling(const nlohmann::json& inputs, const std::vector<FrameRef>& refs, bool sampled) {
   const double dt = producer_value(inputs, "dt"), ratio = producer_value(inputs, "dt_over_tc");
   const double tc = dt > 0 && ratio > 0 ? dt / ratio : NAN;
+  if (sampled) {
+    const double every = producer_value(inputs, "contact_stress_sample_every");
+    return every > 0 && tc > 0 ? sparse_contact_sampling_warning(every * dt, tc) : "";
+  }
   std::vector<double> gaps;
   for (std::size_t k = 1; k < refs.size(); ++k)
     if (refs[k].source == refs[k - 1].source && refs[k].time > refs[k - 1].time) gaps.push_back(refs[k].time - refs[k - 1].time);
@@ -201,6 +207,7 @@ AnalyzeResult analyze(const AnalyzeOptions& opt) {
   std::vector<CoarseGrainer> blocks(nblocks, CoarseGrainer(cgo));
 
   bool warned_mass = false, any_contacts = false, unused_profile = false;
+  std::size_t unsampled = 0;  // frames with a profile of no sampled step
   double outside = 0, samples = 0;
   const CoarseGrainer probe(cgo);
   TransportAccumulator transport;
@@ -231,6 +238,8 @@ AnalyzeResult analyze(const AnalyzeOptions& opt) {
       outside = std::max(outside, s.contact_stress.outside);
     } else if (!opt.frame_contacts && s.contact_stress.samples > 0) {
       unused_profile = true;
+    } else if (!opt.frame_contacts && !s.contact_stress.empty()) {
+      ++unsampled;
     }
     blocks[k * nblocks / refs.size()].add(s);
     transport.add(s);
@@ -241,6 +250,11 @@ AnalyzeResult analyze(const AnalyzeOptions& opt) {
   if (unused_profile)
     res.warnings.push_back("the frames carry a contact stress profile sampled along z, which a grid with an x or y "
                            "axis cannot use: P^c comes from the frames' contact lists");
+  if (unsampled > 0)
+    res.warnings.push_back(fmt::format("{} frames carry a contact stress profile of no sampled step (frames closer "
+                                       "than the sampling interval, or an interrupted run's last): their P^c comes "
+                                       "from their contact lists",
+                                       unsampled));
   if (outside > 0)
     res.warnings.push_back(fmt::format("up to {:.3g} contacts a sample lay partly above the sampled profile (the "
                                        "box's z edge): their contact stress is left out",
@@ -341,8 +355,9 @@ AnalyzeResult analyze(const AnalyzeOptions& opt) {
     else
       res.warnings.push_back("the frames carry a fluid: its momentum-balance checks need layers (--axes z)");
   }
-  if (res.transport.present && res.sampled_frames < refs.size())
-    if (const std::string w = sparse_contact_sampling(res.inputs, refs); !w.empty()) res.warnings.push_back(w);
+  if (res.transport.present)
+    if (const std::string w = sparse_contact_sampling(res.inputs, refs, res.sampled_frames == refs.size()); !w.empty())
+      res.warnings.push_back(w);
 
   res.frames = refs.size();
   res.t_first = refs.front().time;

@@ -250,8 +250,11 @@ void CoarseGrainer::add_contact(const Vec3& xi, const Vec3& branch, const Vec3& 
 }
 
 bool CoarseGrainer::uses_profile(const Snapshot& s) const {
-  return opt_.use_profile && !s.contact_stress.empty() && s.contact_stress.samples > 0 && !opt_.grid.gridded[0] &&
-         !opt_.grid.gridded[1];
+  const StressProfile& p = s.contact_stress;
+  // Periodic z: the bins must tile this frame's period (a box compressed since would not).
+  const bool tiles = !s.box.periodic[2] ||
+                     std::fabs(double(p.value.size()) * p.bin - s.box.length.z()) <= 1e-9 * s.box.length.z();
+  return opt_.use_profile && !p.empty() && p.samples > 0 && tiles && !opt_.grid.gridded[0] && !opt_.grid.gridded[1];
 }
 
 void CoarseGrainer::add_profile(const StressProfile& p, const Snapshot& s) {

@@ -131,13 +131,14 @@ RunResult run_scene(const Scene& sc, const RunOptions& opt) {
     *opt.log << fmt::format(", dt*omega_max = {:.3g} (limit {})\n", s.dt * ti.omega_max, kStabilityLimit);
   }
 
-  // The contact stress sampled every `sample_every` steps, a 1/samples_per_tc fraction of t_c.
+  // The contact stress sampled every `sample_every` steps: t_c / samples_per_tc rounded down to
+  // whole steps (at least 1; 1e-9 spares a dt/t_c of 0.02 (1 + eps) a step fewer).
   std::unique_ptr<StressSampler> sampler;
   std::int64_t sample_every = 0;
   if (sc.contact_stress) {
     sampler = std::make_unique<StressSampler>(s, stress_bin(sc, s));
     sample_every = std::max<std::int64_t>(
-        1, static_cast<std::int64_t>(std::floor(1.0 / (sc.contact_stress_samples_per_tc * ti.dt_over_tc()))));
+        1, static_cast<std::int64_t>(std::floor((1.0 + 1e-9) / (sc.contact_stress_samples_per_tc * ti.dt_over_tc()))));
     if (opt.log)
       *opt.log << fmt::format("contact stress sampled every {} steps ({:.3g} t_c) in {} bins of {:.4g} along z\n",
                               sample_every, double(sample_every) * ti.dt_over_tc(), sampler->bins(), sampler->bin());

@@ -213,8 +213,8 @@ void H5mdWriter::append(const Snapshot& s) {
     h5::append_rows(p_.fluid_stress, s.fluid.stress.data(), 1);
   }
   if (stress_bins_ > 0) {
-    // Up to the last non-zero bin (above it the flow has no contacts). Eigen's matrices are
-    // column-major: written transposed, so that value[t][k][a][b] = P_ab.
+    // Up to the last non-zero bin (above it the flow has no contacts), element by element in row
+    // order (Eigen stores a matrix by columns): value[t][k][a][b] = P_ab.
     const std::vector<Mat3>& v = s.contact_stress.value;
     std::size_t used = stress_bins_;
     while (used > 0 && (v[used - 1].array() == 0.0).all()) --used;

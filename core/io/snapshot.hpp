@@ -41,7 +41,7 @@ struct FluidProfile {
 // seen. Bin k spans [lo + k bin, lo + (k + 1) bin]; its value is the mean over the `samples`
 // sampled steps of sum_c f_c (x) b_c times the fraction of the branch segment of contact c inside
 // the bin (force times length; the layer's P^c divides by its volume). `outside` is the mean number
-// of contacts a sample had partly outside the bins (above an open top).
+// of contacts a sample had partly outside the bins (above an open top, or below the box).
 struct StressProfile {
   double lo = 0.0, bin = 0.0;
   std::vector<Mat3> value;

@@ -359,6 +359,10 @@ Scene load_scene_text(const std::string& text, const std::string& name) {
       sc.contact_stress_bin = cs->positive_or<double>("bin", 0.0);
       sc.contact_stress_samples_per_tc = cs->positive_or<double>("samples_per_tc", 10.0);
       cs->finish();
+      // The sampler's bins are those of the built box; a compressed box would leave them behind.
+      if (sc.compress_duration > 0)
+        throw o->error("contact_stress", "the contact stress is sampled in bins of the built box, and domain.compress "
+                                         "changes the box: sample a run without compression");
     }
     sc.xdmf = o->optional<bool>("xdmf", true);
     sc.lammps_dump = o->optional<std::string>("lammps_dump", "");

@@ -14,6 +14,7 @@ bool fold_segment(double zi, double bz, const Mat3& t, double lo, double bin, bo
   const double a = std::min(zi - bz, zi), b = std::max(zi - bz, zi), len = b - a;
   bool inside = true;
   auto add = [&](long long k, double frac) {
+    if (!(frac > 0)) return;  // a piece of no length: a segment ending on a bin edge (the box's top too)
     if (periodic) k = ((k % nb) + nb) % nb;
     else if (k < 0 || k >= nb) {
       inside = false;
@@ -22,7 +23,11 @@ bool fold_segment(double zi, double bz, const Mat3& t, double lo, double bin, bo
     bins[static_cast<std::size_t>(k)].noalias() += frac * t;
   };
   if (len <= 1e-12 * bin) {
-    add(static_cast<long long>(std::floor((zi - lo) / bin)), 1.0);
+    // A point on the bins' own bounds (a wall contact at the box's top or bottom) is inside them.
+    long long k = static_cast<long long>(std::floor((zi - lo) / bin));
+    if (!periodic && k == nb && zi - (lo + double(nb) * bin) <= 1e-12 * bin) k = nb - 1;
+    if (!periodic && k == -1 && lo - zi <= 1e-12 * bin) k = 0;
+    add(k, 1.0);
     return inside;
   }
   const long long k0 = static_cast<long long>(std::floor((a - lo) / bin));

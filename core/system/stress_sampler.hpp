@@ -10,8 +10,9 @@
 // point) times the fraction of its branch segment [z_i - b_z, z_i] inside each bin: the same line
 // integral the coarse-graining of a frame's contacts takes (core/analysis/coarse_grain.hpp), with
 // the segment's position kept to one bin. The bins tile the box's z extent; under periodic z they
-// tile the period exactly (the bin is shrunk to Lz / round(Lz / bin)) and a segment wraps; above
-// an open top its part outside is dropped and counted (StressProfile::outside).
+// tile the period exactly (the bin is shrunk to Lz / round(Lz / bin)) and a segment wraps; a part
+// above an open top (or below the box) is dropped and counted (StressProfile::outside). The bins
+// are fixed by the built box: a scene that compresses its box refuses the sampler.
 #pragma once
 #include <cstdint>
 #include <vector>

@@ -11,6 +11,7 @@
 #include "core/integrate/verlet.hpp"
 #include "core/scene/scene.hpp"
 #include "core/system/stress_sampler.hpp"
+#include "core/util/threads.hpp"
 #include "verification/support/random_config.hpp"
 
 using namespace demcheck;
@@ -63,6 +64,14 @@ TEST(StressSampler, ASegmentIsSplitOverTheBinsItCrossesInProportion) {
   std::vector<Mat3> top(10, Mat3::Zero());
   EXPECT_FALSE(fold_segment(1.2, 0.4, t, 0.0, 0.1, false, top));  // [0.8, 1.2]: half inside
   EXPECT_LT(relative(total(top), 0.5 * t), 1e-14);
+  // A segment ending on the bins' top edge, or a point on it (a wall contact at the box's top),
+  // lies inside: nothing is reported outside.
+  std::vector<Mat3> edge(10, Mat3::Zero());
+  EXPECT_TRUE(fold_segment(0.95, -0.05, t, 0.0, 0.1, false, edge));  // [0.95, 1.0]
+  EXPECT_TRUE(fold_segment(1.0, 0.0, t, 0.0, 0.1, false, edge));
+  EXPECT_TRUE(fold_segment(0.0, 0.0, t, 0.0, 0.1, false, edge));
+  EXPECT_LT(relative(edge[9], 2.0 * t), 1e-14);
+  EXPECT_EQ(edge[0], t);
   // Periodic bins of one period [0, 1): [-0.15, 0.05] wraps into bins 8 (1/4), 9 (1/2) and 0 (1/4).
   std::vector<Mat3> ring(10, Mat3::Zero());
   EXPECT_TRUE(fold_segment(0.05, 0.2, t, 0.0, 0.1, true, ring));
@@ -175,4 +184,37 @@ TEST(StressSampler, ARunAveragesEveryNthStepBetweenItsFrames) {
   EXPECT_GT(touching, 150u) << "the grains should touch in most frames (192 of the 301 did)";
   // Without the key, no profile.
   EXPECT_TRUE(frames_of("", 100).back().contact_stress.empty());
+}
+
+// Sampling only reads the contacts: the trajectory is the same bits with and without it, on one
+// thread and on two (a sampled step's contact pass runs on one lane, as a frame's does; the lanes'
+// order of additions is the same by design, core/forces/contacts.cpp).
+TEST(StressSampler, SamplingLeavesTheTrajectoryAsItWas) {
+  for (const int threads : {1, 2}) {
+    const int was = set_threads(threads);
+    const std::size_t minimum = parallel_minimum();
+    set_parallel_minimum(16);  // split the 203 particles when two threads run
+    auto last = [&](const std::string& extra) {
+      Scene sc = load_scene_text(std::string(kCell) + extra, "sampler-bed");
+      sc.steps = 2500;
+      sc.output_file.clear();
+      sc.lammps_dump.clear();
+      Snapshot out;
+      RunOptions o;
+      o.progress = false;
+      o.on_frame = [&](const Snapshot& s) { out = s; };
+      run_scene(sc, o);
+      return out;
+    };
+    const Snapshot plain = last(""), sampled = last("output: {contact_stress: {samples_per_tc: 10}}\n");
+    set_parallel_minimum(minimum);
+    set_threads(was);
+    ASSERT_EQ(plain.size(), sampled.size());
+    EXPECT_FALSE(sampled.contact_stress.empty());
+    std::size_t differ = 0;
+    for (std::size_t i = 0; i < plain.size(); ++i)
+      differ += plain.position[i] != sampled.position[i] || plain.velocity[i] != sampled.velocity[i] ||
+                plain.omega[i] != sampled.omega[i];
+    EXPECT_EQ(differ, 0u) << threads << " thread(s)";
+  }
 }

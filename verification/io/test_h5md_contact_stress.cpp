@@ -37,13 +37,14 @@ TEST(H5mdContactStress, TheProfilesReadBackBitForBit) {
   std::vector<Snapshot> frames;
   for (int k = 0; k < 3; ++k) {
     frames.push_back(random_snapshot(rng, 2, 6, k * 10, kPeriodicX, false));
-    frames.back().contact_stress = profile(rng, 40, 7 + k);
+    frames.back().contact_stress = profile(rng, 300, 7 + k);
   }
-  // The tail past the last non-zero bin is not stored (bin 39 is zero, k % 3 == 0); a frame with
-  // no contact at all stores none of its row.
-  for (int k = 30; k < 39; ++k) frames[1].contact_stress.value[k].setZero();
+  // 300 bins are three chunks of 128 (the last partial). A frame stores its bins up to its last
+  // non-zero one: frames 0 and 2 all 300 (bin 299 is not zero), frame 1 up to bin 200 (the rest of
+  // the second chunk written as zeros, the third chunk not at all), frame 3 (no contact) none.
+  for (int k = 201; k < 300; ++k) frames[1].contact_stress.value[k].setZero();
   frames.push_back(random_snapshot(rng, 2, 6, 30, kPeriodicX, false));
-  frames.back().contact_stress = profile(rng, 40, 0);
+  frames.back().contact_stress = profile(rng, 300, 0);
   for (Mat3& m : frames.back().contact_stress.value) m.setZero();
   H5mdMeta meta;
   meta.dimension = 2;
@@ -66,7 +67,7 @@ TEST(H5mdContactStress, TheProfilesReadBackBitForBit) {
   // The file's rows are P_ab with a the row: value[t][k][0][2] is P_xz.
   h5::File f = h5::open_file(dir.file("c.h5"));
   const std::vector<double> raw = h5::read_array(f.id(), "/observables/contact_stress/tensor/value");
-  ASSERT_EQ(raw.size(), 4 * 40 * 9u);
+  ASSERT_EQ(raw.size(), 4 * 300 * 9u);
   EXPECT_EQ(raw[9 * 1 + 2], frames[0].contact_stress.value[1](0, 2));
   EXPECT_EQ(raw[9 * 1 + 6], frames[0].contact_stress.value[1](2, 0));
   // A file without the group reads back without a profile.

@@ -100,6 +100,10 @@ TEST(Scenes, TheSampledContactStressIsReadAndItsBadValuesNameTheKey) {
   EXPECT_NE(msg.find("samples_per_tc"), std::string::npos) << msg;
   msg = input_error(kBase + std::string("output: {contact_stress: {bins: 0.1}}\n"));
   EXPECT_NE(msg.find("bins"), std::string::npos) << msg;
+  // A compressed box would leave the sampler's bins behind.
+  msg = input_error(replace(kBase, "periodic: [x, z]}", "periodic: [x, z], compress: {to: [18, 18], duration: 1}}") +
+                    "output: {contact_stress: {}}\n");
+  EXPECT_NE(msg.find("domain.compress"), std::string::npos) << msg;
 }
 
 TEST(Scenes, ContradictoryPhysicsIsRefusedWithAReason) {
