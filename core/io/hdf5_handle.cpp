@@ -85,20 +85,28 @@ void write_numeric_attribute(hid_t obj, const std::string& name, hid_t file_type
   if (H5Awrite(a.id(), mem_type, data) < 0) fail(where(obj) + "@" + name, "cannot write attribute");
 }
 
-void append_raw(const Dataset& ds, hid_t memtype, const void* data, hsize_t rows) {
+// Extends `ds` by count[0] rows and writes the slab `count` (rows first, then the inner axes from
+// their start) from `data` into them; a slab with a zero extent only extends.
+void append_slab(const Dataset& ds, hid_t memtype, const void* data, const std::vector<hsize_t>& count) {
   std::vector<hsize_t> dims = shape(ds);
-  std::vector<hsize_t> start(dims.size(), 0), count = dims;
+  std::vector<hsize_t> start(dims.size(), 0);
   start[0] = dims[0];
-  count[0] = rows;
-  dims[0] += rows;
+  dims[0] += count[0];
   if (H5Dset_extent(ds.id(), dims.data()) < 0) fail(where(ds.id()), "cannot extend dataset");
-  if (rows == 0) return;
+  for (hsize_t c : count)
+    if (c == 0) return;
   Dataspace fspace(H5Dget_space(ds.id()));
   Dataspace mspace(H5Screate_simple(static_cast<int>(count.size()), count.data(), nullptr));
   if (!fspace || !mspace ||
       H5Sselect_hyperslab(fspace.id(), H5S_SELECT_SET, start.data(), nullptr, count.data(), nullptr) < 0 ||
       H5Dwrite(ds.id(), memtype, mspace.id(), fspace.id(), H5P_DEFAULT, data) < 0)
-    fail(where(ds.id()), "cannot append " + std::to_string(rows) + " rows");
+    fail(where(ds.id()), "cannot append " + std::to_string(count[0]) + " rows");
+}
+
+void append_raw(const Dataset& ds, hid_t memtype, const void* data, hsize_t rows) {
+  std::vector<hsize_t> count = shape(ds);
+  count[0] = rows;
+  append_slab(ds, memtype, data, count);
 }
 
 void read_raw(const Dataset& ds, hid_t memtype, hsize_t first, hsize_t rows, void* out) {
@@ -241,21 +249,11 @@ void append_rows(const Dataset& ds, const double* data, hsize_t rows) {
   append_raw(ds, native(Type::Float64), data, rows);
 }
 void append_row_prefix(const Dataset& ds, const double* data, hsize_t prefix) {
-  std::vector<hsize_t> dims = shape(ds);
-  if (dims.size() < 2 || prefix > dims[1]) fail(where(ds.id()), "a row prefix longer than the row");
-  std::vector<hsize_t> start(dims.size(), 0), count = dims;
-  start[0] = dims[0];
+  std::vector<hsize_t> count = shape(ds);
+  if (count.size() < 2 || prefix > count[1]) fail(where(ds.id()), "a row prefix longer than the row");
   count[0] = 1;
   count[1] = prefix;
-  dims[0] += 1;
-  if (H5Dset_extent(ds.id(), dims.data()) < 0) fail(where(ds.id()), "cannot extend dataset");
-  if (prefix == 0) return;
-  Dataspace fspace(H5Dget_space(ds.id()));
-  Dataspace mspace(H5Screate_simple(static_cast<int>(count.size()), count.data(), nullptr));
-  if (!fspace || !mspace ||
-      H5Sselect_hyperslab(fspace.id(), H5S_SELECT_SET, start.data(), nullptr, count.data(), nullptr) < 0 ||
-      H5Dwrite(ds.id(), native(Type::Float64), mspace.id(), fspace.id(), H5P_DEFAULT, data) < 0)
-    fail(where(ds.id()), "cannot append a row");
+  append_slab(ds, native(Type::Float64), data, count);
 }
 void append_rows(const Dataset& ds, const std::int64_t* data, hsize_t rows) {
   append_raw(ds, native(Type::Int64), data, rows);
