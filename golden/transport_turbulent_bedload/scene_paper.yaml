@@ -31,4 +31,6 @@ forces:
   - {fluid: {density: 0.37736, viscosity: 0.024236,
              flow: {shields: 0.8, mixing_length: van_driest, spacing: 0.1, every: 20, from: 15}}}
 time: {dt_over_tc: 0.02, duration: 400}
-output: {every: 2.0, contacts: true}
+# The contact stress sampled in the run every t_c/10 and averaged between frames (golden/README.md,
+# "Sampling the contacts"): frames 2.0 apart alone sampled the impacts' stress too rarely.
+output: {every: 2.0, contacts: true, contact_stress: {}}
