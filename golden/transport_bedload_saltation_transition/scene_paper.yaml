@@ -31,4 +31,6 @@ forces:
 neighbor: {skin: 1.0}
 time: {dt_over_tc: 0.02, duration: 500}
 stability: {max_overlap_fraction: 0.5}
-output: {every: 2.0, contacts: true}
+# The contact stress sampled in the run every t_c/10 and averaged between frames (golden/README.md,
+# "Sampling the contacts"): frames 2.0 apart alone sampled the impacts' stress too rarely.
+output: {every: 2.0, contacts: true, contact_stress: {}}
