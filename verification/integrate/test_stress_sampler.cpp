@@ -194,18 +194,8 @@ TEST(StressSampler, SamplingLeavesTheTrajectoryAsItWas) {
     const int was = set_threads(threads);
     const std::size_t minimum = parallel_minimum();
     set_parallel_minimum(16);  // split the 203 particles when two threads run
-    auto last = [&](const std::string& extra) {
-      Scene sc = load_scene_text(std::string(kCell) + extra, "sampler-bed");
-      sc.steps = 2500;
-      sc.output_file.clear();
-      sc.lammps_dump.clear();
-      Snapshot out;
-      RunOptions o;
-      o.progress = false;
-      o.on_frame = [&](const Snapshot& s) { out = s; };
-      run_scene(sc, o);
-      return out;
-    };
+    // (frames_of's last frame: a frame every 2500 steps, so at 0 and 2500)
+    auto last = [](const std::string& extra) { return frames_of(extra, 2500, 2500).back(); };
     const Snapshot plain = last(""), sampled = last("output: {contact_stress: {samples_per_tc: 10}}\n");
     set_parallel_minimum(minimum);
     set_threads(was);
